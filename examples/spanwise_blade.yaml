@@ -1,6 +1,7 @@
 # A blade described along the span: copy this file and examples/spanwise_blade.csv for
 # your own blade. The table gives engineering section properties at three stations
-# (linear between them); a tip weight, a 1 % lag damping ratio and a root cut-out.
+# (linear between them), with the analytic NACA 0012 inboard and a C81 table
+# (spanwise_tip.c81, a tabulated analytic section) at the tip; a tip weight, a 1 % lag damping ratio and a root cut-out.
 # Run:  rotorelastic modes examples/spanwise_blade.yaml --coriolis
 #       rotorelastic fanplot examples/spanwise_blade.yaml --rpm 0:1200:100 --plot fan.png
 name: Tapered blade from a station table

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from rotorelastic.cli import main
@@ -40,6 +41,8 @@ def test_modes_cli_says_which_linearization_it_used(capsys):
 
 def _write(tmp_path, csv_text, extra=""):
     (tmp_path / "b.csv").write_text(csv_text)
+    tip = EXAMPLE.with_name("spanwise_tip.c81")
+    (tmp_path / tip.name).write_text(tip.read_text())
     (tmp_path / "c.yaml").write_text(
         EXAMPLE.read_text().replace("spanwise_blade.csv", "b.csv") + extra
     )
@@ -86,3 +89,54 @@ def test_point_mass_outside_the_blade_is_refused(tmp_path):
         build_blade(load_case(path))
     assert err.value.field.startswith("blade.point_masses[0]")
     assert main(["modes", str(path)]) == 2
+
+
+def test_example_blends_its_two_airfoils_along_the_span():
+    from rotorelastic.aero import C81Airfoil, SpanwiseAirfoil
+
+    rotor = build_rotor_model(load_case(EXAMPLE))
+    foil = rotor.aero.airfoil
+    assert isinstance(foil, SpanwiseAirfoil) and len(foil.airfoils) == 2
+    assert isinstance(foil.airfoils[1], C81Airfoil)
+    w = foil.weights[..., 1]
+    r = rotor.stations * rotor.beam.blade.radius
+    # analytic inboard of 0.3 m, then linear to the C81 table at the tip (1 m)
+    assert w[r < 0.3].max() == 0.0
+    np.testing.assert_allclose(w[r > 0.3], (r[r > 0.3] - 0.3) / 0.7, atol=1e-12)
+
+
+def test_missing_airfoil_file_names_the_row_and_exits_2(tmp_path):
+    path = _write(tmp_path, GOOD.replace("spanwise_tip.c81", "nowhere.c81"))
+    with pytest.raises(InputError) as err:
+        load_case(path)
+    assert err.value.field.endswith("b.csv:5: airfoil") and err.value.value == "nowhere.c81"
+    assert main(["modes", str(path)]) == 2
+
+
+def test_malformed_c81_names_the_station_and_the_file(tmp_path):
+    path = _write(tmp_path, GOOD)
+    (tmp_path / "spanwise_tip.c81").write_text("not a table\n")
+    with pytest.raises(InputError) as err:
+        build_rotor_model(load_case(path))
+    assert "airfoil" in err.value.field and "spanwise_tip.c81" in err.value.field
+    assert main(["stability", str(path), "--mu", "0", "--trim", "wind-tunnel"]) == 2
+
+
+def test_analytic_airfoil_in_a_station_list_is_validated():
+    from rotorelastic.config import load_case_data
+
+    data = {"preset": "model_rotor", "blade": {"airfoil": {"lift_slope": -1.0}}}
+    with pytest.raises(InputError) as err:
+        load_case_data(data)
+    assert err.value.field == "blade.airfoil.lift_slope"
+
+
+def test_section_cli_lists_every_station_and_one_in_full(capsys):
+    assert main(["section", str(EXAMPLE), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert [s["radius"] for s in doc["stations"]] == pytest.approx([0.1, 0.3, 1.0])
+    assert [s["stiffness"][5][5] for s in doc["stations"]] == pytest.approx([2e4, 1.2e4, 9e3])
+    assert main(["section", str(EXAMPLE), "--json", "--station", "1"]) == 0
+    one = json.loads(capsys.readouterr().out)
+    assert one["radius"] == pytest.approx(0.3) and one["mass_per_length"] == pytest.approx(2.0)
+    assert main(["section", str(EXAMPLE), "--station", "3"]) == 2

@@ -4,6 +4,7 @@ Public API::
 
     # airfoil data
     AnalyticAirfoil, naca0012(), thin_airfoil(), C81Airfoil, parse_c81(text), format_c81(..)
+    StationAirfoils(radii, airfoils, constant) -> .at(points, reference): SpanwiseAirfoil
     # section kinematics
     SectionState, rigid_blade_state(..), section_kinematics(state, mu, lambda_i, ...)
     # load models (choices are objects)
@@ -21,6 +22,8 @@ from rotorelastic.aero.airfoil import (
     C81Airfoil,
     CoefficientTable,
     Compressibility,
+    SpanwiseAirfoil,
+    StationAirfoils,
     format_c81,
     naca0012,
     parse_c81,
@@ -73,6 +76,8 @@ __all__ = [
     "SectionKinematics",
     "SectionLoads",
     "SectionState",
+    "SpanwiseAirfoil",
+    "StationAirfoils",
     "attached_flow_channels",
     "attached_flow_recursive",
     "attached_flow_state_space",

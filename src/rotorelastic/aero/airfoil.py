@@ -511,3 +511,152 @@ def tabulate(
         drag=CoefficientTable(a, m, cd, "drag"),
         moment=CoefficientTable(a, m, cm, "moment"),
     )
+
+
+# --------------------------------------------------------------------------------------
+# Airfoils along the span
+# --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SpanwiseAirfoil:
+    """Airfoils that change along the span, blended at the blade's section points.
+
+    Each coefficient is the weighted sum of the distinct airfoils' coefficients at the same
+    angle and Mach number, ``c(alpha, M) = sum_k w_k c_k(alpha, M)``, which is how a
+    table interpolated between two stations behaves (with 0/1 weights for piecewise
+    constant tables).
+
+    Parameters
+    ----------
+    airfoils : tuple of Airfoil
+        The distinct airfoils (k of them).
+    weights : ndarray, shape (n_elements, n_gauss, k)
+        Weight of each airfoil at each section point; rows sum to one. Inputs whose
+        trailing dimensions are the section points (``(..., n_elements, n_gauss)``) get
+        these weights.
+    reference : ndarray, shape (k,)
+        The blend at the reference station (0.75 R): used for 0-d inputs, i.e. where a
+        caller asks for *the* blade's value (the lift slope of the Lock number, the trim's
+        starting guess).
+    """
+
+    airfoils: tuple[Airfoil, ...]
+    weights: FloatArray
+    reference: FloatArray
+
+    def __post_init__(self) -> None:
+        w = np.asarray(self.weights, dtype=float)
+        ref = np.asarray(self.reference, dtype=float)
+        k = len(self.airfoils)
+        if k < 1 or w.shape[-1:] != (k,) or ref.shape != (k,):
+            raise InputError(
+                "airfoil.weights", f"shape {w.shape}", f"(..., {k}) weights, one per airfoil"
+            )
+        if not np.allclose(w.sum(axis=-1), 1.0) or not np.isclose(ref.sum(), 1.0):
+            raise InputError("airfoil.weights", "rows not summing to 1", "a partition of unity")
+        object.__setattr__(self, "weights", w)
+        object.__setattr__(self, "reference", ref)
+
+    def _blend(self, values: list[FloatArray]) -> FloatArray:
+        v = np.stack(np.broadcast_arrays(*values), axis=-1)
+        if v.ndim == 1:
+            return v @ self.reference
+        grid = self.weights.shape[:-1]
+        if v.shape[-1 - len(grid) : -1] != grid:
+            raise InputError(
+                "airfoil input",
+                f"shape {v.shape[:-1]}",
+                f"arrays ending in the blade's section points {grid} (or 0-d)",
+            )
+        return np.einsum("...k,...k->...", v, self.weights)
+
+    @property
+    def reversed_lift_factor(self) -> FloatArray:
+        f = [np.asarray(getattr(a, "reversed_lift_factor", 1.0), float) for a in self.airfoils]
+        return self.weights @ np.array([float(x) for x in f])
+
+    def coefficients(
+        self, alpha: ArrayLike, mach: ArrayLike
+    ) -> tuple[FloatArray, FloatArray, FloatArray]:
+        """Blended lift, drag and quarter-chord moment coefficients (-)."""
+        each = [a.coefficients(alpha, mach) for a in self.airfoils]
+        return tuple(self._blend([c[j] for c in each]) for j in range(3))  # type: ignore[return-value]
+
+    def lift_slope(self, mach: ArrayLike) -> FloatArray:
+        return self._blend([a.lift_slope(mach) for a in self.airfoils])
+
+    def zero_lift_angle(self, mach: ArrayLike) -> FloatArray:
+        return self._blend([a.zero_lift_angle(mach) for a in self.airfoils])
+
+    def moment_at_zero_lift(self, mach: ArrayLike) -> FloatArray:
+        return self._blend([a.moment_at_zero_lift(mach) for a in self.airfoils])
+
+    def aerodynamic_centre(self, mach: ArrayLike) -> FloatArray:
+        return self._blend([a.aerodynamic_centre(mach) for a in self.airfoils])
+
+
+@dataclass(frozen=True)
+class StationAirfoils:
+    """Airfoils given at radial stations of a blade table.
+
+    Between stations the coefficients are interpolated linearly in r (``constant=True``:
+    each station's airfoil holds up to the next station); outside the stations the end
+    airfoils hold. Stations that share one airfoil object share one set of weights, so a
+    table of forty stations with two airfoils costs two airfoil evaluations.
+
+    Parameters
+    ----------
+    radii : tuple of float
+        Radial stations (strictly increasing; any consistent length unit).
+    airfoils : tuple of Airfoil
+        The airfoil at each station.
+    constant : bool
+        Piecewise constant instead of piecewise linear.
+    """
+
+    radii: tuple[float, ...]
+    airfoils: tuple[Airfoil, ...]
+    constant: bool = False
+
+    def __post_init__(self) -> None:
+        r = np.asarray(self.radii, dtype=float)
+        if r.ndim != 1 or r.size != len(self.airfoils) or r.size < 1:
+            raise InputError("airfoils", len(self.airfoils), "one airfoil per station")
+        if np.any(np.diff(r) <= 0.0):
+            raise InputError("airfoils.radii", r.tolist(), "strictly increasing stations")
+
+    @property
+    def distinct(self) -> tuple[Airfoil, ...]:
+        out: list[Airfoil] = []
+        for a in self.airfoils:
+            if not any(a is b for b in out):
+                out.append(a)
+        return tuple(out)
+
+    def weights(self, r: ArrayLike) -> FloatArray:
+        """Weights (..., k) of the distinct airfoils at the radial stations ``r``."""
+        x = np.asarray(r, dtype=float)
+        radii = np.asarray(self.radii, dtype=float)
+        distinct = self.distinct
+        column = np.array([next(j for j, b in enumerate(distinct) if a is b)
+                           for a in self.airfoils])
+        w = np.zeros((*x.shape, len(distinct)))
+        n = radii.size
+        i = np.clip(np.searchsorted(radii, x, side="right") - 1, 0, n - 1)
+        if self.constant or n == 1:
+            np.put_along_axis(w, column[i][..., None], 1.0, axis=-1)
+            return w
+        i = np.minimum(i, n - 2)
+        t = np.clip((x - radii[i]) / (radii[i + 1] - radii[i]), 0.0, 1.0)
+        lo, hi = column[i], column[i + 1]
+        for j in range(len(distinct)):
+            w[..., j] = np.where(lo == j, 1.0 - t, 0.0) + np.where(hi == j, t, 0.0)
+        return w
+
+    def at(self, points: ArrayLike, reference: float) -> Airfoil:
+        """The airfoil of section points ``points`` (r), blended; a single airfoil as is."""
+        distinct = self.distinct
+        if len(distinct) == 1:
+            return distinct[0]
+        return SpanwiseAirfoil(distinct, self.weights(points), self.weights(reference))

@@ -184,7 +184,7 @@ def _airfoil_forward(
 
 
 def _reversed_slope_factor(airfoil: Airfoil, sign: FloatArray) -> FloatArray:
-    factor = float(getattr(airfoil, "reversed_lift_factor", 1.0))
+    factor = np.asarray(getattr(airfoil, "reversed_lift_factor", 1.0), dtype=float)
     return np.where(sign < 0.0, factor, 1.0)
 
 

@@ -244,7 +244,8 @@ def _function_source(name, doc, d, exprs_by_slot, with_rates, printer, residual_
         else:
             index = ", ".join(str(i) for i in idx)
             lines.append(f"    {slot}[..., {index}] = {pr(e)}")
-    lines.append("    return e" if residual_only else "    return e, j_f, j_fd, j_fdd, strain, kinetic")
+    full = "    return e, j_f, j_fd, j_fdd, strain, kinetic"
+    lines.append("    return e" if residual_only else full)
     return lines
 
 

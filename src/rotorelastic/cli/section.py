@@ -13,7 +13,7 @@ from rich.table import Table
 
 from rotorelastic.cli import app
 from rotorelastic.config import build_box, build_section, load_case, preset_layups
-from rotorelastic.config.build import SectionModel
+from rotorelastic.config.build import SectionModel, station_sections
 from rotorelastic.config.schema import BoxSectionSpec
 from rotorelastic.errors import InputError
 from rotorelastic.frames import CLASSICAL_INDICES, GENERALIZED_STRAINS
@@ -130,8 +130,16 @@ def section(
         list[str] | None,
         typer.Option(help="Layups to draw with --plot (repeat; default: all of Table 2)"),
     ] = None,
+    station: Annotated[
+        int | None,
+        typer.Option(help="Spanwise blade: the full analysis of this station (0 = root)"),
+    ] = None,
 ) -> None:
-    """Section stiffness with couplings, shear correction factors and mass properties."""
+    """Section stiffness with couplings, shear correction factors and mass properties.
+
+    A spanwise blade lists every station (stiffnesses, couplings, shear factors, mass);
+    ``--station N`` gives one station in full.
+    """
     cfg = load_case(case)
     model_shear = None
     if shear is not None:
@@ -139,14 +147,59 @@ def section(
             model_shear = ShearModel(shear)
         except ValueError:
             raise InputError("--shear", shear, "must be one of kim, unity, none") from None
-    model = build_section(cfg, model_shear)
-    doc = section_document(cfg.name or case.stem, model)
+    stations = station_sections(cfg, model_shear)
+    name = cfg.name or case.stem
+    if stations and station is None:
+        docs = [
+            {"radius": r, **section_document(f"{name}, station {i} (r = {r:.4g} m)", m)}
+            for i, (r, m) in enumerate(stations)
+        ]
+        if plot is not None:
+            _plot_shear_factors(cfg, layup, plot)
+        if json_out:
+            typer.echo(json.dumps({"name": name, "stations": docs}, indent=2))
+        else:
+            _print_stations(name, docs, Console(width=max(Console().width, 130)))
+        return
+    if station is not None:
+        if not stations:
+            raise InputError("--station", station, "a spanwise blade (blade.stations or file)")
+        if not 0 <= station < len(stations):
+            raise InputError("--station", station, f"0 to {len(stations) - 1}")
+        r, model = stations[station]
+        doc = {"radius": r, **section_document(f"{name}, station {station} (r = {r:.4g} m)",
+                                               model)}
+    else:
+        model = build_section(cfg, model_shear)
+        doc = section_document(name, model)
     if plot is not None:
         _plot_shear_factors(cfg, layup, plot)
     if json_out:
         typer.echo(json.dumps(doc, indent=2))
     else:
         _print_table(doc, Console(width=max(Console().width, 110)))
+
+
+def _print_stations(name: str, docs: list[dict[str, Any]], console: Console) -> None:
+    table = Table(title=f"Sections along the span — {name} (SI)")
+    for col in ("#", "r (m)", "EA", "GJ", "EI_flap", "EI_lag", "max |coupling|",
+                "k_h", "k_v", "m (kg/m)", "y_cg (mm)"):
+        table.add_column(col, justify="right")
+    for i, d in enumerate(docs):
+        k = np.array(d["stiffness"])
+        diag = np.sqrt(np.outer(np.abs(np.diag(k)), np.abs(np.diag(k))))
+        off = np.where(diag > 0, np.abs(k) / np.where(diag > 0, diag, 1.0), 0.0)
+        np.fill_diagonal(off, 0.0)
+        table.add_row(
+            str(i), f"{d['radius']:.4g}", f"{k[0, 0]:.4g}", f"{k[3, 3]:.4g}", f"{k[4, 4]:.4g}",
+            f"{k[5, 5]:.4g}", f"{off.max():.3g}",
+            f"{d['shear_correction']['chordwise']:.4f}",
+            f"{d['shear_correction']['flapwise']:.4f}",
+            f"{d['mass_per_length']:.5g}", f"{1e3 * d['mass_centre'][0]:.3f}",
+        )
+    console.print(table)
+    console.print("max |coupling|: largest K_ij / sqrt(K_ii K_jj), i != j; --station N for "
+                  "one station in full")
 
 
 def _plot_shear_factors(cfg, layups: list[str] | None, path: Path) -> None:

@@ -13,7 +13,7 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, Ti
 from rotorelastic.cli import app
 from rotorelastic.config import load_sweep
 from rotorelastic.errors import InputError
-from rotorelastic.study.analyses import PointAnalysis
+from rotorelastic.study.analyses import PointAnalysis, check_point
 from rotorelastic.study.sweep import Grid, Store, collect, run_sweep
 
 
@@ -35,7 +35,10 @@ def sweep(
     """Run an analysis over a grid; finished points are kept, reruns resume."""
     cfg = load_sweep(spec)
     grid = Grid(cfg.axes, cfg.fixed)
-    analysis = PointAnalysis(cfg.analysis).function
+    kind = PointAnalysis(cfg.analysis)
+    for params in grid.probes():
+        check_point(kind, params)
+    analysis = kind.function
     store = Store(out)
     if workers is not None and workers < 0:
         raise InputError("--workers", workers, "must be 0 (in process) or more")

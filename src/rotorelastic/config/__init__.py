@@ -11,9 +11,11 @@ from rotorelastic.config.loader import (
     load_case,
     load_case_data,
     load_sweep,
+    override,
     preset_layups,
     preset_materials,
     preset_rotor_names,
+    read_case_data,
 )
 from rotorelastic.config.schema import Case
 from rotorelastic.config.units import from_unit, parse_quantity, to_unit
@@ -29,9 +31,11 @@ __all__ = [
     "load_case",
     "load_case_data",
     "load_sweep",
+    "override",
     "parse_quantity",
     "preset_layups",
     "preset_materials",
     "preset_rotor_names",
+    "read_case_data",
     "to_unit",
 ]

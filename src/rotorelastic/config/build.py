@@ -4,9 +4,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
+from rotorelastic.aero import (
+    AnalyticAirfoil,
+    Compressibility,
+    StationAirfoils,
+    naca0012,
+    parse_c81,
+    thin_airfoil,
+)
 from rotorelastic.beam import Blade
 from rotorelastic.beam.spanwise import (
     ConcentratedMass,
@@ -16,6 +25,7 @@ from rotorelastic.beam.spanwise import (
 )
 from rotorelastic.config.loader import preset_layups, preset_materials
 from rotorelastic.config.schema import (
+    AnalyticAirfoilSpec,
     BladeSpec,
     BoxSectionSpec,
     Case,
@@ -130,6 +140,29 @@ def build_section(case: Case, shear: ShearModel | None = None) -> SectionModel:
     return section_from_spec(case, spec, shear, where)
 
 
+def station_sections(
+    case: Case, shear: ShearModel | None = None
+) -> tuple[tuple[float, SectionModel], ...]:
+    """Every station of a spanwise blade as (radial station r in m, section), from its
+    table or its blade file; a uniform blade has none."""
+    spec = case.blade
+    if spec is None:
+        return ()
+    if isinstance(spec.stations, tuple):
+        return tuple(
+            (st.radius, section_from_spec(case, st.section, shear, f"blade.stations[{i}].section"))
+            for i, st in enumerate(spec.stations)
+        )
+    if spec.file is not None and case.rotor is not None:
+        table = read_blade_file(spec.file.format, spec.file.path, case.rotor.radius,
+                                case.rotor.hub_length)
+        return tuple(
+            (r, SectionModel(p if shear is None else p.with_shear_model(shear), None, None))
+            for r, p in zip(table.stations, table.sections, strict=True)
+        )
+    return ()
+
+
 def section_from_spec(
     case: Case, spec: SectionSpec, shear: ShearModel | None = None, where: str = "section"
 ) -> SectionModel:
@@ -204,6 +237,62 @@ class BladeAero:
     chord_at: object | None = None
     elastic_axis_at: object | None = None
     root_cutout: float | None = None
+    airfoils: StationAirfoils | None = None
+
+
+def airfoil_from_spec(spec: object, where: str, cache: dict | None = None):
+    """The airfoil of a case entry: a name, a C81 file (already resolved) or analytic."""
+    cache = {} if cache is None else cache
+    if isinstance(spec, AnalyticAirfoilSpec):
+        return AnalyticAirfoil(
+            lift_slope_incompressible=spec.lift_slope,
+            zero_lift=spec.zero_lift,
+            cd0=spec.cd0,
+            cd1=spec.cd1,
+            cd2=spec.cd2,
+            cm0=spec.cm0,
+            x_ac=spec.aerodynamic_centre,
+            compressibility=Compressibility(spec.compressibility),
+        )
+    name = str(spec)
+    if name not in cache:
+        if name == "naca0012":
+            cache[name] = naca0012()
+        elif name == "thin":
+            cache[name] = thin_airfoil()
+        else:
+            try:
+                text = Path(name).read_text("utf-8")
+            except (OSError, UnicodeDecodeError):
+                raise InputError(where, name, "a readable C81 text file") from None
+            try:
+                cache[name] = parse_c81(text)
+            except InputError as exc:
+                raise InputError(f"{where} ({name}): {exc.field}", exc.value, exc.allowed,
+                                 exc.detail) from None
+    return cache[name]
+
+
+def _station_airfoils(spec: BladeSpec, rotor) -> StationAirfoils | None:
+    stations = spec.stations if isinstance(spec.stations, tuple) else ()
+    if spec.airfoil is None and not any(st.airfoil is not None for st in stations):
+        return None
+    cache: dict = {}
+    default = spec.airfoil if spec.airfoil is not None else "naca0012"
+    if not stations:
+        return StationAirfoils((rotor.radius,), (airfoil_from_spec(default, "blade.airfoil",
+                                                                   cache),))
+    foils = tuple(
+        airfoil_from_spec(
+            st.airfoil if st.airfoil is not None else default,
+            f"blade.stations[{i}].airfoil" if st.airfoil is not None else "blade.airfoil",
+            cache,
+        )
+        for i, st in enumerate(stations)
+    )
+    return StationAirfoils(
+        tuple(st.radius for st in stations), foils, constant=spec.interpolation == "constant"
+    )
 
 
 def _station_sections(
@@ -246,6 +335,8 @@ def build_blade(
     hub_length, precone, radius = rotor.hub_length, rotor.precone, rotor.radius
     twist: tuple[tuple[float, float], ...] = ()
     masses: list[ConcentratedMass] = []
+    root_pitch = 0.0
+    file_damping = None
     sections_spec: object
     if tabled and section is None:
         assert spec is not None
@@ -253,8 +344,9 @@ def build_blade(
             table = read_blade_file(spec.file.format, spec.file.path, rotor.radius,
                                     rotor.hub_length)
             _check_agrees("blade.file radius", table.radius, "rotor.radius", rotor.radius)
-            hub_length, precone = table.hub_radius, table.precone
+            hub_length, precone, root_pitch = table.hub_radius, table.precone, table.pitch
             radii, sections = table.stations, table.sections
+            file_damping = _file_damping(table, spec.damping is None)
             twist = tuple(zip(table.stations, table.twist, strict=True))
             masses += list(table.point_masses)
         else:
@@ -292,7 +384,7 @@ def build_blade(
                 "adjust the nonstructural mass",
             )
     breakpoints: list[float] = []
-    damping = None
+    damping = file_damping
     if spec is not None:
         for i, pm in enumerate(spec.point_masses):
             try:
@@ -321,7 +413,7 @@ def build_blade(
             sections=sections_spec,  # type: ignore[arg-type]
             hub_length=hub_length,
             precone=precone,
-            root_pitch=0.0,
+            root_pitch=root_pitch,
             pretwist=rotor.pretwist,
             n_elements=n_elements,
             twist=twist,
@@ -333,6 +425,28 @@ def build_blade(
         if exc.field.startswith("point_masses"):
             raise exc.located("blade") from None
         raise
+
+
+def _file_damping(table, use: bool) -> StructuralDamping | None:
+    """The structural damping a blade file gives (BModes/ElastoDyn modal ratios, BeamDyn
+    stiffness-proportional mu), unless the case gives ``blade.damping``."""
+    if not use:
+        return None
+    modal = table.damping or {}
+    mu = table.stiffness_damping
+    beta = 0.0
+    if mu is not None and any(mu):
+        if max(mu) - min(mu) > 1e-12 * max(abs(m) for m in mu):
+            raise InputError(
+                f"{table.source}: mu", list(mu),
+                "one stiffness-proportional coefficient for all strains (give blade.damping "
+                "to override the file's)",
+            )
+        beta = float(mu[0])
+    if not any(modal.values()) and beta == 0.0:
+        return None
+    return StructuralDamping(modal.get("flap", 0.0), modal.get("lag", 0.0),
+                             modal.get("torsion", 0.0), beta)
 
 
 def _check_agrees(name: str, value: float, other: str, other_value: float) -> None:
@@ -393,7 +507,7 @@ def blade_aero(case: Case) -> BladeAero:
                     "an offset within about a chord of the elastic axis",
                 )
             elastic_axis_at = table(fraction)
-    return BladeAero(chord_at, elastic_axis_at, spec.root_cutout)
+    return BladeAero(chord_at, elastic_axis_at, spec.root_cutout, _station_airfoils(spec, rotor))
 
 
 def build_rotor_model(
@@ -430,4 +544,5 @@ def build_rotor_model(
         chord_at=spanwise.chord_at,  # type: ignore[arg-type]
         elastic_axis_at=spanwise.elastic_axis_at,  # type: ignore[arg-type]
         aero_start=spanwise.root_cutout,
+        airfoils=spanwise.airfoils,
     )

@@ -8,6 +8,7 @@ result, preset or not, has gone through the same schema.
 from __future__ import annotations
 
 import copy
+import itertools
 from collections.abc import Mapping
 from functools import cache
 from importlib import resources
@@ -81,11 +82,23 @@ _TAGS = ("box", "properties", "matrix")
 
 def _format_validation(exc: ValidationError, prefix: str) -> InputError:
     """The first error of a pydantic validation as an InputError naming its field."""
-    err = exc.errors(include_url=False)[0]
+    errors = exc.errors(include_url=False)
+    # A union (an airfoil name or an analytic airfoil) reports every branch; a mapping
+    # given where a string is allowed is meant for the mapping branch.
+    err = next((e for e in errors if not (e["type"] == "string_type"
+                                          and isinstance(e.get("input"), Mapping))), errors[0])
     raw = [str(p) for p in err["loc"]]
-    # Discriminated unions put the tag in the path (section.box.width); drop it.
-    loc = [p for i, p in enumerate(raw) if not (i > 0 and raw[i - 1] == "section" and p in _TAGS)]
-    field = ".".join([prefix, *loc] if prefix else loc) or "case"
+    # Discriminated unions put the tag in the path (section.box.width), plain unions the
+    # branch (airfoil.AnalyticAirfoilSpec.cd0, stations.tuple[...].1); drop them.
+    loc = [
+        p for i, p in enumerate(raw)
+        if not (i > 0 and raw[i - 1] == "section" and p in _TAGS)
+        and not p.endswith("Spec") and p != "str" and "[" not in p
+    ]
+    field = ""
+    for part in [prefix, *loc] if prefix else loc:
+        field += f"[{part}]" if part.isdigit() and field else (f".{part}" if field else part)
+    field = field or "case"
     kind = err["type"]
     value = err.get("input")
     if kind == "extra_forbidden":
@@ -122,24 +135,107 @@ def load_case_data(data: Mapping[str, Any] | None, source: str = "case") -> Case
 def load_case(path: str | Path) -> Case:
     """Read and validate a YAML case file.
 
-    Files the case refers to (``blade.stations`` as a CSV file, ``blade.file.path``) are
-    found relative to the case file.
+    Files the case refers to (``blade.stations`` as a CSV file, ``blade.file.path``, C81
+    airfoil files) are found relative to the case file.
     """
+    return load_case_data(read_case_data(path), str(path))
+
+
+def read_case_data(path: str | Path) -> dict[str, Any]:
+    """The mapping of a case file, its file references resolved, not yet validated."""
     p = Path(path)
     if not p.is_file():
         raise InputError("case file", str(p), "must be an existing YAML file")
     data = _read_yaml_text(p.read_text("utf-8"), str(p))
     if isinstance(data, Mapping) and isinstance(data.get("blade"), Mapping):
         blade = dict(data["blade"])
+        if "airfoil" in blade:
+            blade["airfoil"] = resolve_airfoil(blade["airfoil"], p.parent, "blade.airfoil")
         if isinstance(blade.get("stations"), str):
             blade["stations"] = read_stations_csv(p.parent / blade["stations"])
+        elif isinstance(blade.get("stations"), list):
+            blade["stations"] = [
+                {**st, "airfoil": resolve_airfoil(st.get("airfoil"), p.parent,
+                                                  f"blade.stations[{i}].airfoil")}
+                if isinstance(st, Mapping) and "airfoil" in st else st
+                for i, st in enumerate(blade["stations"])
+            ]
         if isinstance(blade.get("file"), Mapping) and isinstance(blade["file"].get("path"), str):
             target = p.parent / blade["file"]["path"]
             if not target.is_file():
                 raise InputError("blade.file.path", blade["file"]["path"], "an existing file")
             blade["file"] = {**blade["file"], "path": str(target)}
         data = {**data, "blade": blade}
-    return load_case_data(data, str(p))
+    if data is not None and not isinstance(data, Mapping):
+        raise InputError(str(p), type(data).__name__, "a case file must be a mapping of keys")
+    return dict(data or {})
+
+
+def override(data: Mapping[str, Any], path: str, value: Any) -> dict[str, Any]:
+    """A copy of case data with the entry at a dotted path replaced.
+
+    ``path`` names keys and list items, e.g. ``blade.stations[2].section.lag`` or
+    ``blade.point_masses[0].mass``; missing keys of mappings are created, list indices
+    must exist.
+    """
+    import re
+
+    out = copy.deepcopy(dict(data))
+    parts: list[str | int] = []
+    for token in path.split("."):
+        m = re.fullmatch(r"([A-Za-z_][A-Za-z0-9_]*)((?:\[\d+\])*)", token)
+        if m is None:
+            raise InputError(path, value, "a dotted case path, e.g. blade.stations[2].section.lag")
+        parts.append(m.group(1))
+        parts += [int(i) for i in re.findall(r"\[(\d+)\]", m.group(2))]
+    node: Any = out
+    for k, (key, nxt) in enumerate(itertools.pairwise(parts)):
+        where = _path_text(parts[: k + 1])
+        if isinstance(key, int):
+            if not isinstance(node, list) or key >= len(node):
+                size = len(node) if isinstance(node, list) else 0
+                raise InputError(path, value, f"{where}: the case has {size} items there")
+            child = node[key]
+        else:
+            if not isinstance(node, dict):
+                raise InputError(path, value, f"{where}: not a mapping in the case")
+            child = node.setdefault(key, [] if isinstance(nxt, int) else {})
+            if isinstance(child, Mapping):
+                child = node[key] = dict(child)
+        node = child
+    last = parts[-1]
+    if isinstance(last, int):
+        if not isinstance(node, list) or last >= len(node):
+            raise InputError(path, value, f"{_path_text(parts)}: no such item in the case")
+        node[last] = value
+    elif isinstance(node, dict):
+        node[last] = value
+    else:
+        raise InputError(path, value, f"{_path_text(parts[:-1])}: not a mapping in the case")
+    return out
+
+
+def _path_text(parts: list[str | int]) -> str:
+    text = ""
+    for p in parts:
+        text += f"[{p}]" if isinstance(p, int) else (f".{p}" if text else p)
+    return text
+
+
+AIRFOIL_NAMES = ("naca0012", "thin")
+"""Analytic airfoils known by name; any other airfoil string is a C81 file."""
+
+
+def resolve_airfoil(value: Any, base: Path, field: str) -> Any:
+    """An airfoil entry with a C81 file path made absolute (relative to ``base``)."""
+    if not isinstance(value, str) or value in AIRFOIL_NAMES:
+        return value
+    target = base / value
+    if not target.is_file():
+        raise InputError(
+            field, value, f"{', '.join(AIRFOIL_NAMES)} or an existing C81 file (not found)"
+        )
+    return str(target)
 
 
 _SECTION_COLUMNS = (
@@ -154,6 +250,7 @@ _SECTION_COLUMNS = (
     "inertia_lag",
 )
 _STATION_COLUMNS = ("radius", "chord", "twist", "aerodynamic_centre")
+_TEXT_COLUMNS = ("airfoil",)
 _CENTRE_COLUMNS = {"mass_centre_y": "y", "mass_centre_z": "z"}
 
 
@@ -162,7 +259,8 @@ def read_stations_csv(path: str | Path) -> list[dict[str, Any]]:
 
     The first row names the columns, the second gives their units (``-`` for none);
     each further row is a station. Columns: ``radius`` (required), ``chord``, ``twist``,
-    ``aerodynamic_centre``, the engineering section properties ``axial``, ``torsion``,
+    ``aerodynamic_centre``, ``airfoil`` (a name or a C81 file relative to the CSV, unit
+    ``-``), the engineering section properties ``axial``, ``torsion``,
     ``flap``, ``lag``, ``shear_chordwise``, ``shear_flapwise``, ``mass_per_length``,
     ``mass_centre_y``, ``mass_centre_z``, ``inertia_flap``, ``inertia_lag``, and
     couplings as ``row/column`` names of the package's strains (SI values, unit ``-``).
@@ -182,7 +280,9 @@ def read_stations_csv(path: str | Path) -> list[dict[str, Any]]:
         raise InputError(f"{p}:1", "(no units row)", "a header row, a units row, then stations")
     header = [c.strip() for c in rows[0]]
     units = [c.strip() for c in rows[1]]
-    known = set(_SECTION_COLUMNS) | set(_STATION_COLUMNS) | set(_CENTRE_COLUMNS)
+    known = (
+        set(_SECTION_COLUMNS) | set(_STATION_COLUMNS) | set(_CENTRE_COLUMNS) | set(_TEXT_COLUMNS)
+    )
     for k, name in enumerate(header):
         if name not in known and "/" not in name:
             raise InputError(
@@ -192,7 +292,10 @@ def read_stations_csv(path: str | Path) -> list[dict[str, Any]]:
         raise InputError(f"{p}:1", "(no radius column)", "a radius column is required")
     if len(units) != len(header):
         raise InputError(f"{p}:2", units, f"one unit per column ({len(header)})")
-    numeric = all(_is_number(u) for u in units if u)
+    numeric = all(
+        _is_number(u) for name, u in zip(header, units, strict=True)
+        if u and name not in _TEXT_COLUMNS
+    )
     if numeric:
         raise InputError(
             f"{p}:2", units, 'the second row must give the units of the columns ("m", "-", ...)'
@@ -208,6 +311,9 @@ def read_stations_csv(path: str | Path) -> list[dict[str, Any]]:
         for name, unit, cell in zip(header, units, row, strict=True):
             cell = cell.strip()
             if cell == "":
+                continue
+            if name in _TEXT_COLUMNS:
+                station[name] = resolve_airfoil(cell, p.parent, f"{p}:{line}: {name}")
                 continue
             if not _is_number(cell):
                 raise InputError(f"{p}:{line}: {name}", cell, "a number")
@@ -247,4 +353,20 @@ def load_sweep(path: str | Path):
     p = Path(path)
     if not p.is_file():
         raise InputError("sweep file", str(p), "must be an existing YAML file")
-    return _validate(SweepSpec, _read_yaml_text(p.read_text("utf-8"), str(p)))
+    spec = _validate(SweepSpec, _read_yaml_text(p.read_text("utf-8"), str(p)))
+    case = spec.fixed.get("case")
+    if isinstance(case, str):
+        target = p.parent / case
+        if not target.is_file():
+            raise InputError("sweep.fixed.case", case, "an existing case file (relative paths "
+                             "from the sweep file)")
+        spec = spec.model_copy(update={"fixed": {**spec.fixed, "case": str(target.resolve())}})
+    if "case" in spec.axes:
+        cases = []
+        for c in spec.axes["case"]:
+            target = p.parent / str(c)
+            if not target.is_file():
+                raise InputError("sweep.axes.case", c, "existing case files")
+            cases.append(str(target.resolve()))
+        spec = spec.model_copy(update={"axes": {**spec.axes, "case": cases}})
+    return spec

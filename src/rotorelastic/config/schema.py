@@ -138,6 +138,27 @@ SectionSpec = Annotated[
 ]
 
 
+class AnalyticAirfoilSpec(Strict):
+    """An analytic airfoil: linear lift, parabolic drag polar (``aero.AnalyticAirfoil``)."""
+
+    lift_slope: float = Field(5.73, gt=0.0, le=10.0, description="a0 at M = 0 (1/rad)")
+    zero_lift: Angle = Field(0.0, description="Zero-lift angle")
+    cd0: float = Field(0.0087, ge=0.0, lt=1.0)
+    cd1: float = Field(0.0, ge=0.0, lt=10.0, description="Drag term in |alpha| (1/rad)")
+    cd2: float = Field(0.400, ge=0.0, lt=100.0, description="Drag term in alpha^2 (1/rad^2)")
+    cm0: float = Field(0.0, gt=-1.0, lt=1.0, description="Moment about the aerodynamic centre")
+    aerodynamic_centre: float = Field(
+        0.25, ge=0.0, le=1.0, description="Chord fraction aft of the leading edge"
+    )
+    compressibility: Literal["prandtl_glauert", "none"] = "prandtl_glauert"
+
+
+AirfoilSpec = Annotated[
+    str | AnalyticAirfoilSpec,
+    Field(description='"naca0012", "thin", a C81 file (relative to the case), or analytic'),
+]
+
+
 class StationSpec(Strict):
     """One radial station of a spanwise blade table."""
 
@@ -146,8 +167,11 @@ class StationSpec(Strict):
     chord: Length | None = Field(None, description="Aerodynamic chord (rotor.chord if absent)")
     twist: Angle = Field(0.0, description="Built-in (structural and aerodynamic) twist, nose up")
     aerodynamic_centre: Length = Field(
-        0.0, description="Offset of the aerodynamic centre ahead of the elastic axis (+ to LE)"
+        0.0,
+        description="Offset of the quarter chord (thin-airfoil aerodynamic centre) ahead of "
+        "the elastic axis (+ to LE); an airfoil's own centre enters through its moment",
     )
+    airfoil: AirfoilSpec | None = Field(None, description="Airfoil here (blade.airfoil if absent)")
 
 
 class ConcentratedMassSpec(Strict):
@@ -186,6 +210,7 @@ class BladeSpec(Strict):
         None, description="Stations, or a CSV file with a header row and a units row"
     )
     file: BladeFileSpec | None = Field(None, description="A BModes, BeamDyn or ElastoDyn file")
+    airfoil: AirfoilSpec | None = Field(None, description="Airfoil of stations that name none")
     interpolation: Literal["linear", "constant"] = "linear"
     min_elements: int = Field(10, ge=1, le=400, description="Minimum number of elements")
     root_cutout: Length | None = Field(None, description="Aerodynamic loads start here (r)")

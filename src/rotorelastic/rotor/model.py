@@ -40,6 +40,7 @@ from rotorelastic.aero import (
     QuasiSteady,
     SectionGeometry,
     SectionState,
+    StationAirfoils,
     section_kinematics,
     virtual_work_loads,
 )
@@ -224,6 +225,7 @@ def build_rotor(
     chord_at: Callable[[NDArray], NDArray] | None = None,
     elastic_axis_at: Callable[[NDArray], NDArray] | None = None,
     aero_start: float | None = None,
+    airfoils: StationAirfoils | None = None,
 ) -> RotorModel:
     """Compose the rotor model.
 
@@ -260,6 +262,10 @@ def build_rotor(
     aero_start : float, optional
         Root cut-out (m): no aerodynamic loads inboard of this radial station. Put an
         element boundary there (``Blade.breakpoints``) for an exact integral.
+    airfoils : StationAirfoils, optional
+        Airfoils along the span (radial stations in m). They replace the airfoil of
+        ``aero``, blended at the section points (:class:`~rotorelastic.aero.SpanwiseAirfoil`);
+        the Lock number's lift slope is then the blend at 0.75 R.
 
     Notes
     -----
@@ -305,11 +311,15 @@ def build_rotor(
     i_b = float(np.sum(model.weights.ravel() * scales.length * m_g * r_g**2))
     i_b += float(sum(pm.mass * pm.radius**2 for pm in blade.point_masses))
     flap_inertia = i_b / (scales.mass_per_length * scales.length**3)
+    shape = model.weights.shape
+    r_pts = r_g.reshape(shape)
+    if airfoils is not None:
+        if not (dataclasses.is_dataclass(aero) and hasattr(aero, "airfoil")):
+            raise InputError("aero", type(aero).__name__, "a load model with an airfoil field")
+        aero = dataclasses.replace(aero, airfoil=airfoils.at(r_pts, 0.75 * blade.radius))
     lift_slope = _lift_slope(aero)
     c_nd = chord / scales.length
     air_density = lock_number * flap_inertia / (lift_slope * c_nd)
-    shape = model.weights.shape
-    r_pts = r_g.reshape(shape)
     if chord_at is not None:
         section_chord = np.asarray(chord_at(r_pts), float).reshape(shape) / scales.length
     else:

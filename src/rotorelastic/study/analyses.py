@@ -1,8 +1,11 @@
 """Point analyses a sweep can run (module-level functions, so Dask workers import them).
 
 Each takes a flat parameter mapping — the sweep's axes and fixed values — and returns flat
-results. Parameters name case-file entries: ``preset``, ``layup``, ``shear``, and the
-operating values ``rpm``, ``mu``, ``ct_sigma``; unknown parameters are errors.
+results. Parameters name case-file entries: ``case`` (a case file; ``preset`` otherwise),
+``preset``, ``layup``, ``shear``, any entry of the case by its dotted path
+(``blade.stations[2].section.lag``, ``blade.point_masses[0].mass``, ``blade.damping.lag``,
+``rotor.precone``: a station property is a sweep axis like any other), and the operating
+values ``rpm``, ``mu``, ``ct_sigma``; unknown parameters are errors.
 """
 
 from __future__ import annotations
@@ -12,7 +15,14 @@ import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from rotorelastic.config import build_blade, build_rotor_model, from_unit, load_case_data
+from rotorelastic.config import (
+    build_blade,
+    build_rotor_model,
+    from_unit,
+    load_case_data,
+    override,
+    read_case_data,
+)
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
 from rotorelastic.modes import rotating_modes
@@ -24,15 +34,75 @@ from rotorelastic.study.design import fundamental_frequencies
 
 
 def _case(params: Mapping[str, Any], allowed: set[str]):
-    unknown = set(params) - allowed
+    allowed = allowed | {"case"}
+    unknown = {k for k in set(params) - allowed if "." not in k}
     if unknown:
-        raise InputError("sweep parameter", sorted(unknown), f"known: {', '.join(sorted(allowed))}")
-    data: dict[str, Any] = {"preset": params.get("preset", "model_rotor")}
+        raise InputError(
+            "sweep parameter", sorted(unknown),
+            f"known: {', '.join(sorted(allowed))}, or a dotted case path (blade.damping.lag)",
+        )
+    if "case" in params:
+        if "preset" in params:
+            raise InputError("sweep parameter", "preset", "give a case or a preset, not both")
+        data: dict[str, Any] = read_case_data(str(params["case"]))
+    else:
+        data = {"preset": params.get("preset", "model_rotor")}
     if "layup" in params:
-        data["section"] = {"layup": params["layup"]}
+        data = override(data, "section.layup", params["layup"])
     if "shear" in params:
         data["shear"] = params["shear"]
-    return load_case_data(data)
+    for key in sorted(k for k in params if "." in k):
+        data = override(data, key, params[key])
+    try:
+        return load_case_data(data, str(params.get("case", "case")))
+    except InputError as exc:
+        dotted = [k for k in params if "." in k and exc.field.startswith(k.split("[")[0])]
+        if dotted:
+            raise InputError(f"sweep parameter {dotted[0]} -> {exc.field}", exc.value,
+                             exc.allowed, exc.detail) from None
+        raise
+
+
+def _shear(params: Mapping[str, Any], case) -> ShearModel | None:
+    """The shear model a point asks for; a case file's sections keep their own otherwise
+    (as in ``rotorelastic modes CASE``)."""
+    if "shear" in params or "case" not in params:
+        return ShearModel(case.shear)
+    return None
+
+
+def check_point(analysis: PointAnalysis, params: Mapping[str, Any]) -> None:
+    """Refuse a point's parameters before any work: the case they make must validate."""
+    allowed = {
+        PointAnalysis.MODES: {"preset", "layup", "shear", "rpm", "elements"},
+        PointAnalysis.STABILITY: {"preset", "layup", "shear", "mu", "ct_sigma", "method"},
+    }[analysis]
+    case = _case(params, allowed)
+    elements = params.get("elements", 6)
+    if not isinstance(elements, int) or not 1 <= elements <= 400:
+        raise InputError("sweep parameter elements", elements, "an integer from 1 to 400")
+    build_blade(case, _shear(params, case), elements)
+    for name in ("mu", "ct_sigma", "rpm"):
+        if name in params:
+            try:
+                value = float(params[name])
+            except (TypeError, ValueError):
+                raise InputError(f"sweep parameter {name}", params[name], "a number") from None
+            if not math.isfinite(value) or value < 0 or (name == "mu" and value > 1.0):
+                raise InputError(f"sweep parameter {name}", value,
+                                 "a finite value >= 0 (mu <= 1)")
+    if analysis is PointAnalysis.STABILITY:
+        if "mu" not in params:
+            raise InputError("sweep parameter", "mu", "the stability analysis needs mu")
+        if "ct_sigma" not in params and case.flight is None:
+            raise InputError("sweep parameter", "ct_sigma", "give ct_sigma or flight.ct_sigma")
+        if case.vehicle is None:
+            raise InputError("vehicle", "(missing)", "a propulsive trim needs the case's vehicle")
+        if "method" in params:
+            try:
+                StabilityMethod(params["method"])
+            except ValueError:
+                raise InputError("method", params["method"], "floquet or constant") from None
 
 
 def modes_point(params: Mapping[str, Any]) -> dict[str, float]:
@@ -42,7 +112,7 @@ def modes_point(params: Mapping[str, Any]) -> dict[str, float]:
     ``elements``.
     """
     case = _case(params, {"preset", "layup", "shear", "rpm", "elements"})
-    blade = build_blade(case, ShearModel(case.shear), int(params.get("elements", 6)))
+    blade = build_blade(case, _shear(params, case), int(params.get("elements", 6)))
     speed = None if "rpm" not in params else from_unit(float(params["rpm"]), "rpm", "rad/s")
     modes = rotating_modes(blade, n_modes=10, rotor_speed=speed)
     per_rev = fundamental_frequencies(modes)
@@ -86,7 +156,7 @@ def stability_point(params: Mapping[str, Any]) -> dict[str, Any]:
         method = StabilityMethod(params.get("method", "floquet"))
     except ValueError:
         raise InputError("method", params["method"], "floquet or constant") from None
-    rotor = stability_rotor(case, ShearModel(case.shear))
+    rotor = stability_rotor(case, _shear(params, case))
     point = trimmed_stability(rotor, build_vehicle(case), float(ct_sigma), float(params["mu"]),
                               method)
     res, tr = point.result, point.trim

@@ -78,6 +78,17 @@ class Grid:
             params.update(dict(zip(names, combo, strict=True)))
             yield index, params
 
+    def probes(self) -> Iterator[dict[str, Any]]:
+        """One point per value of every axis (the others at their first value): enough
+        to check each value of the grid before any work starts."""
+        first = {k: v[0] for k, v in self.axes.items()}
+        for name, values in self.axes.items():
+            for value in values:
+                params = dict(self.fixed or {})
+                params.update(first)
+                params[name] = value
+                yield params
+
     def describe(self) -> dict[str, Any]:
         return {
             "version": STORE_VERSION,

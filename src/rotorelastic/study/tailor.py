@@ -65,11 +65,30 @@ def wall_layups(side_deg: float, top_bottom_deg: float,
 
 
 def with_walls(case, walls: WallsSpec):
-    """A copy of the case with its box section's wall layups replaced."""
+    """A copy of the case with its box sections' wall layups replaced.
+
+    A spanwise blade (``blade.stations``) is tailored at every station whose section is
+    a box (the other stations, e.g. a root fitting given by its stiffnesses, keep theirs);
+    a uniform blade in its ``section``.
+    """
+    from rotorelastic.config.schema import BoxSectionSpec
+
+    blade = case.blade
+    if blade is not None and isinstance(blade.stations, tuple):
+        stations = tuple(
+            st.model_copy(update={"section": st.section.model_copy(
+                update={"layup": None, "walls": walls})})
+            if isinstance(st.section, BoxSectionSpec) else st
+            for st in blade.stations
+        )
+        if not any(isinstance(st.section, BoxSectionSpec) for st in stations):
+            raise InputError("blade.stations", "no box section",
+                             "tailoring needs box sections at some stations")
+        return case.model_copy(update={"blade": blade.model_copy(update={"stations": stations})})
     sec = case.section
-    if getattr(sec, "walls", None) is None and getattr(sec, "layup", None) is None:
+    if not isinstance(sec, BoxSectionSpec):
         raise InputError("section", type(case.section).__name__, "tailoring needs a box section")
-    section = case.section.model_copy(update={"layup": None, "walls": walls})
+    section = sec.model_copy(update={"layup": None, "walls": walls})
     return case.model_copy(update={"section": section})
 
 
