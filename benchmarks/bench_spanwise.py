@@ -49,3 +49,40 @@ def test_discretize_40_station_blade(benchmark):
     blade = _blade()
     out = benchmark(discretize, blade)
     assert out.n_elements == 39
+
+
+def _station_case(n_elements: int):
+    """The model rotor (Table 1, baseline box) as a two-station table of identical boxes,
+    meshed with ``n_elements`` elements."""
+    from importlib import resources
+
+    import yaml
+
+    from rotorelastic.config import load_case_data
+
+    text = resources.files("rotorelastic.config").joinpath("data", "rotors.yaml").read_text()
+    box = yaml.safe_load(text)["model_rotor"]["section"]
+    return load_case_data({
+        "preset": "model_rotor",
+        "blade": {"min_elements": n_elements, "stations": [
+            {"radius": "0.792 in", "section": box}, {"radius": "52.8 in", "section": box}]},
+    })
+
+
+@pytest.mark.parametrize("n_elements", [6, 12, 24])
+def test_trimmed_stability_point_by_element_count(benchmark, n_elements):
+    """How a propulsively trimmed quasi-steady Floquet point (mu = 0.3) grows with the
+    number of elements of a spanwise blade (8 modes in every case)."""
+    from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.section import ShearModel
+    from rotorelastic.stability.trimmed import trimmed_stability
+    from rotorelastic.study.analyses import stability_rotor
+
+    case = _station_case(n_elements)
+    rotor = stability_rotor(case, ShearModel(case.shear))
+    vehicle = build_vehicle(case)
+    point = benchmark.pedantic(trimmed_stability, args=(rotor, vehicle, 0.08, 0.3),
+                               rounds=1, iterations=1)
+    benchmark.extra_info["elements"] = n_elements
+    benchmark.extra_info["lag_damping_per_rev"] = float(point.lag_damping)
+    assert point.trim.converged

@@ -37,6 +37,8 @@ def test_modes_cli_says_which_linearization_it_used(capsys):
     # the modal damping ratios enter the rotor (response, trim, stability), not the
     # blade's free vibration: no Rayleigh part here, so no decay
     assert abs(doc["modes"][1]["decay_rate_per_rev"]) < 1e-12
+    # ... and the output says which ratio the rotor will apply to each mode
+    assert [m["structural_damping_ratio"] for m in doc["modes"][:2]] == [0.0, 0.01]
 
 
 def _write(tmp_path, csv_text, extra=""):

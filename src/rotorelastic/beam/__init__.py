@@ -13,11 +13,13 @@ from rotorelastic.beam.model import (
     discretize,
     generalized_load,
 )
+from rotorelastic.beam.spanwise import RootHinge
 
 __all__ = [
     "BeamSystem",
     "Blade",
     "BladeModel",
+    "RootHinge",
     "Scales",
     "assemble",
     "discretize",

@@ -40,6 +40,7 @@ from rotorelastic.beam.shape import (
 )
 from rotorelastic.beam.spanwise import (
     ConcentratedMass,
+    RootHinge,
     SpanwiseSections,
     StructuralDamping,
     mesh_nodes,
@@ -75,7 +76,8 @@ class Blade:
         (the first at or inside the hub length), or a function ``props(r)`` of the radial
         station r (m).
     hub_length : float
-        Radial station e of the blade root, where the blade is clamped (m).
+        Radial station e of the blade root, where the blade is clamped, or the hinge
+        offset of an articulated root (m).
     precone : float
         Precone beta_p (rad), positive tilting the blade up.
     root_pitch : float
@@ -101,6 +103,9 @@ class Blade:
     damping : StructuralDamping or None
         Structural damping; the stiffness-proportional part enters the beam's equations
         here, the modal part where the modes are known (``rotor.build_rotor``).
+    root : RootHinge or None
+        An articulated root (flap and/or lag hinges at ``hub_length``, springs, lag
+        damper); None is the hingeless (clamped) root.
     """
 
     radius: float
@@ -116,8 +121,11 @@ class Blade:
     point_masses: tuple[ConcentratedMass, ...] = ()
     breakpoints: tuple[float, ...] = ()
     damping: StructuralDamping | None = None
+    root: RootHinge | None = None
 
     def __post_init__(self) -> None:
+        if self.root is not None and not isinstance(self.root, RootHinge):
+            raise InputError("blade.root", self.root, "a RootHinge (or None: clamped)")
         if not self.radius > 0:
             raise InputError("blade.radius", self.radius, "must be positive (m)")
         if not self.rotor_speed > 0:
@@ -292,6 +300,9 @@ class BladeModel:
         As ``geometry``, at the concentrated masses.
     damping_matrix : ndarray (n_dof, n_dof) or None
         Structural damping C (nondimensional): ``C q'`` adds to the residual.
+    root_springs : ndarray (n_dof,) or None
+        Diagonal stiffness of the hinge springs (nondimensional, by m0 Omega_ref^2 R^3):
+        ``k q`` adds to the residual.
     """
 
     blade: Blade
@@ -311,6 +322,7 @@ class BladeModel:
     point_mass: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 6)))
     point_geometry: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 5)))
     damping_matrix: NDArray[np.float64] | None = None
+    root_springs: NDArray[np.float64] | None = None
 
     @property
     def n_points(self) -> int:
@@ -548,6 +560,10 @@ def discretize(blade: Blade, n_gauss: int = 6) -> BladeModel:
         positions.append(x)
         return len(fields) - 1
 
+    released = blade.root.released if blade.root is not None else {}
+    for k, name in enumerate(NODE_DOFS):
+        if name in released:
+            node_index[0, k] = add(name, nodes[0])
     for e in range(ne):
         for k, (name, pos) in enumerate(INTERNAL_DOFS):
             internal_index[e, k] = add(name, nodes[e] + pos * h_e[e])
@@ -575,10 +591,23 @@ def discretize(blade: Blade, n_gauss: int = 6) -> BladeModel:
         point_mass=point_mass,
         point_geometry=point_geometry,
     )
+    if released:
+        springs = np.zeros(len(fields))
+        dampers = np.zeros(len(fields))
+        for k, name in enumerate(NODE_DOFS):
+            if name in released:
+                springs[node_index[0, k]] = released[name][0] / scales.moment
+                dampers[node_index[0, k]] = released[name][1] * scales.rotor_speed / scales.moment
+        model = dataclasses.replace(model, root_springs=springs if springs.any() else None)
     damping = blade.damping
+    c_s = None
     if damping is not None and damping.stiffness_proportional > 0.0:
         beta = damping.stiffness_proportional * scales.rotor_speed  # by 1/Omega_ref
-        model = dataclasses.replace(model, damping_matrix=beta * elastic_stiffness(model))
+        c_s = beta * elastic_stiffness(model)
+    if released and dampers.any():
+        c_s = np.diag(dampers) if c_s is None else c_s + np.diag(dampers)
+    if c_s is not None:
+        model = dataclasses.replace(model, damping_matrix=c_s)
     return model
 
 
@@ -748,6 +777,11 @@ def assemble(
         matrix(j) if wanted else None
         for j, wanted in ((j_f, tangents), (j_fd, rates), (j_fdd, rates))
     ]
+    k_s = model.root_springs
+    if k_s is not None:
+        residual = residual + q * k_s
+        if mats[0] is not None:
+            mats[0] = mats[0] + np.diag(k_s)
     c_s = model.damping_matrix
     if c_s is not None:
         if not at_rest:

@@ -244,6 +244,54 @@ class StructuralDamping:
         return self.modal or self.stiffness_proportional > 0.0
 
 
+@dataclass(frozen=True)
+class RootHinge:
+    """An articulated blade root: flap and/or lag hinges at the blade root (r = e).
+
+    The hinge releases the bending slope (w_b' for flap, v_b' for lag) of the root node;
+    displacements, extension and pitch stay fixed there (a rigid pitch link). The hinge
+    offset is the blade's ``hub_length``. Linear rotational springs and a linear lag
+    damper act about the hinges.
+
+    Parameters
+    ----------
+    flap, lag : bool
+        Which hinges are present.
+    flap_spring, lag_spring : float
+        Rotational stiffness about each hinge (N m/rad).
+    lag_damper : float
+        Viscous lag damper about the lag hinge (N m s/rad).
+    """
+
+    flap: bool = True
+    lag: bool = True
+    flap_spring: float = 0.0
+    lag_spring: float = 0.0
+    lag_damper: float = 0.0
+
+    def __post_init__(self) -> None:
+        for name in ("flap_spring", "lag_spring", "lag_damper"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value >= 0.0):
+                raise InputError(f"root.{name}", value, "a finite value >= 0")
+        if not self.flap and self.flap_spring > 0.0:
+            raise InputError("root.flap_spring", self.flap_spring, "a flap hinge (flap: true)")
+        if not self.lag and (self.lag_spring > 0.0 or self.lag_damper > 0.0):
+            raise InputError("root.lag", self.lag, "true where a lag spring or damper is given")
+        if not (self.flap or self.lag):
+            raise InputError("root", "no hinge", "a flap or a lag hinge (or a clamped root)")
+
+    @property
+    def released(self) -> dict[str, tuple[float, float]]:
+        """Released root DOF -> (spring N m/rad, damper N m s/rad)."""
+        out = {}
+        if self.flap:
+            out["wb_x"] = (self.flap_spring, 0.0)
+        if self.lag:
+            out["vb_x"] = (self.lag_spring, self.lag_damper)
+        return out
+
+
 def mesh_nodes(length: float, breakpoints: Sequence[float], n_min: int) -> NDArray[np.float64]:
     """Element boundaries on [0, length] with nodes at ``breakpoints``.
 

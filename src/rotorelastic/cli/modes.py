@@ -34,6 +34,14 @@ def _positive(name: str, value: float | int | None) -> None:
         raise InputError(name, value, "must be positive")
 
 
+def _structural_ratio(modes: Modes, i: int) -> float | None:
+    """The modal damping ratio the case assigns to mode i's family (None: no damping)."""
+    damping = modes.steady.model.blade.damping
+    if damping is None or not damping.modal:
+        return None
+    return float(getattr(damping, modes.kinds[i].value, 0.0))
+
+
 def modes_document(modes: Modes) -> dict[str, Any]:
     """JSON document of a modal analysis (docs/cli.md)."""
     rotor_speed = float(modes.rotor_speed)
@@ -52,6 +60,7 @@ def modes_document(modes: Modes) -> dict[str, Any]:
                 "decay_rate_per_rev": (
                     None if modes.decay_rate is None else float(modes.decay_rate[i])
                 ),
+                "structural_damping_ratio": _structural_ratio(modes, i),
                 "participation": {
                     k.value: float(f) for k, f in zip(_KINDS, modes.fractions[i], strict=True)
                 },
@@ -96,18 +105,30 @@ def modes(
     table = Table(
         title=f"Rotating modes at {doc['rotor_speed_rpm']:.1f} rpm ({_options(result)})"
     )
-    for col in ("#", "label", "per rev", "Hz", "flap", "lag", "torsion", "axial"):
+    damped = any(m["structural_damping_ratio"] is not None for m in doc["modes"])
+    columns = ["#", "label", "per rev", "Hz", "flap", "lag", "torsion", "axial"]
+    columns += ["zeta (modal)"] if damped else []
+    columns += ["decay /rev"] if result.coriolis else []
+    for col in columns:
         table.add_column(col, justify="right")
     for m in doc["modes"]:
         p = m["participation"]
+        extra = [f"{m['structural_damping_ratio']:.4f}"] if damped else []
+        extra += [f"{m['decay_rate_per_rev']:.3e}"] if result.coriolis else []
         table.add_row(
             str(m["index"]),
             m["label"],
             f"{m['frequency_per_rev']:.4f}",
             f"{m['frequency_hz']:.3f}",
             *(f"{p.get(k, 0.0):.3f}" for k in ("flap", "lag", "torsion", "axial")),
+            *extra,
         )
-    Console(width=110).print(table)
+    Console(width=130).print(table)
+    if damped:
+        Console(width=130).print(
+            "zeta (modal): the case's damping ratio of each family; it enters the rotor "
+            "(response, trim, stability), not these free-vibration modes"
+        )
 
 
 def _options(result) -> str:

@@ -20,6 +20,7 @@ from rotorelastic.beam import Blade
 from rotorelastic.beam.spanwise import (
     ConcentratedMass,
     Interpolation,
+    RootHinge,
     SpanwiseSections,
     StructuralDamping,
 )
@@ -406,6 +407,14 @@ def build_blade(
                 )
             breakpoints.append(spec.root_cutout)
         n_elements = max(int(n_elements), spec.min_elements) if tabled else int(n_elements)
+    root = None
+    if spec is not None and spec.root is not None:
+        rs = spec.root
+        try:
+            root = RootHinge(rs.flap_hinge, rs.lag_hinge, rs.flap_spring, rs.lag_spring,
+                             rs.lag_damper)
+        except InputError as exc:
+            raise exc.located("blade") from None
     try:
         return Blade(
             radius=radius,
@@ -420,6 +429,7 @@ def build_blade(
             point_masses=tuple(masses),
             breakpoints=tuple(breakpoints),
             damping=damping,
+            root=root,
         )
     except InputError as exc:
         if exc.field.startswith("point_masses"):

@@ -128,8 +128,28 @@ def load_case_data(data: Mapping[str, Any] | None, source: str = "case") -> Case
         rotors = _data("rotors.yaml")
         if preset not in rotors:
             raise InputError("preset", preset, f"known presets: {', '.join(rotors)}")
-        data = _deep_merge(rotors[preset], data)
+        data = _deep_merge(_preset_data(preset), data)
     return _validate(Case, data)
+
+
+@cache
+def _preset_data_cached(name: str) -> str:
+    import json
+
+    preset = copy.deepcopy(_data("rotors.yaml")[name])
+    blade = preset.get("blade")
+    if isinstance(blade, dict) and isinstance(blade.get("stations"), str):
+        path = resources.files("rotorelastic.config").joinpath("data", blade["stations"])
+        with resources.as_file(path) as file:
+            blade["stations"] = read_stations_csv(file)
+    return json.dumps(preset)
+
+
+def _preset_data(name: str) -> dict[str, Any]:
+    """A preset's raw mapping, its station table (a file of the package) read."""
+    import json
+
+    return json.loads(_preset_data_cached(name))
 
 
 def load_case(path: str | Path) -> Case:

@@ -196,6 +196,20 @@ class DampingSpec(Strict):
     )
 
 
+RotationalStiffness = Annotated[float, _quantity("rotational_stiffness")]
+RotationalDamping = Annotated[float, _quantity("rotational_damping")]
+
+
+class RootSpec(Strict):
+    """An articulated root: hinges at the blade root (r = rotor.hub_length)."""
+
+    flap_hinge: bool = Field(True, description="A flap hinge")
+    lag_hinge: bool = Field(True, description="A lag hinge")
+    flap_spring: RotationalStiffness = Field(0.0, description="Flap hinge spring")
+    lag_spring: RotationalStiffness = Field(0.0, description="Lag hinge spring")
+    lag_damper: RotationalDamping = Field(0.0, description="Linear lag damper")
+
+
 class BladeFileSpec(Strict):
     """A blade read from a file another tool uses."""
 
@@ -216,6 +230,9 @@ class BladeSpec(Strict):
     root_cutout: Length | None = Field(None, description="Aerodynamic loads start here (r)")
     point_masses: tuple[ConcentratedMassSpec, ...] = ()
     damping: DampingSpec | None = None
+    root: RootSpec | None = Field(
+        None, description="Hinges at the root (articulated); clamped (hingeless) if absent"
+    )
 
 
 class RotorSpec(Strict):

@@ -32,6 +32,8 @@ DIMENSIONS: Final[dict[str, tuple[str, str]]] = {
     "mass": ("kg", "kg"),
     "moment_of_inertia": ("kg*m^2", "kg*m^2"),
     "time": ("s", "s"),
+    "rotational_stiffness": ("N*m/rad", "N*m/rad"),
+    "rotational_damping": ("N*m*s/rad", "N*m*s/rad"),
 }
 
 _EXAMPLES: Final[dict[str, str]] = {
@@ -51,6 +53,8 @@ _EXAMPLES: Final[dict[str, str]] = {
     "mass": '"2200 kg"',
     "moment_of_inertia": '"0.02 kg*m^2" or "3 lb*in^2"',
     "time": '"0.002 s"',
+    "rotational_stiffness": '"2e4 N*m/rad" or "300 ft*lbf/deg"',
+    "rotational_damping": '"5000 N*m*s/rad"',
 }
 
 

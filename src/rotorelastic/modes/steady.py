@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.linalg import lu_factor, lu_solve, solve_banded
 
 from rotorelastic.beam.model import Blade, BladeModel, assemble, discretize
 from rotorelastic.errors import SolutionError
@@ -55,6 +56,28 @@ class SteadyState:
 def as_model(blade: Blade | BladeModel) -> BladeModel:
     """The discretized model of a blade (a model passes through)."""
     return blade if isinstance(blade, BladeModel) else discretize(blade)
+
+
+def tangent_solver(a: NDArray):
+    """``b -> a^-1 b`` for a tangent stiffness ``a`` (n, n) or a batch (..., n, n).
+
+    A single matrix is factored once; the beam's is banded (each DOF couples only to the
+    DOF of its two elements), so it is solved in band storage, O(n b^2) instead of
+    O(n^3) (LAPACK gbsv, partial pivoting). Batches use NumPy's dense solve.
+    """
+    if a.ndim != 2:
+        return lambda b: np.linalg.solve(a, b[..., None])[..., 0]
+    n = a.shape[0]
+    rows, cols = np.nonzero(a)
+    lower = int(max(0, np.max(rows - cols, initial=0)))
+    upper = int(max(0, np.max(cols - rows, initial=0)))
+    if 4 * (lower + upper + 1) > n:
+        lu = lu_factor(a, check_finite=False)
+        return lambda b: lu_solve(lu, b, check_finite=False)
+    band = np.zeros((lower + upper + 1, n))
+    for k in range(-lower, upper + 1):
+        band[upper - k, max(k, 0) : n + min(k, 0)] = np.diagonal(a, k)
+    return lambda b: solve_banded((lower, upper), band, b, check_finite=False)
 
 
 def newton(
@@ -112,7 +135,8 @@ def newton(
     system = assemble(model, q, rotor_speed=speed, load=load, rates=False)
     norm = np.max(np.abs(system.residual), axis=-1)
     for iteration in range(1, max_iter + 1):
-        step = np.linalg.solve(system.stiffness, -system.residual[..., None])[..., 0]
+        solve = tangent_solver(system.stiffness)
+        step = solve(-system.residual)
         step_norm = np.max(np.abs(step), axis=-1)
         stiff = np.max(np.abs(np.diagonal(system.stiffness, axis1=-2, axis2=-1)), axis=-1)
         # round-off level of the residual: |K| |q| times a few machine epsilons
@@ -128,8 +152,8 @@ def newton(
             trial_norm = np.max(np.abs(trial_system.residual), axis=-1)
             # natural monotonicity test (Deuflhard): the next Newton step, measured with
             # the current tangent, must be shorter than this one
-            simplified = np.linalg.solve(system.stiffness, -trial_system.residual[..., None])
-            simplified_norm = np.max(np.abs(simplified[..., 0]), axis=-1)
+            simplified = solve(-trial_system.residual)
+            simplified_norm = np.max(np.abs(simplified), axis=-1)
             ok = (simplified_norm <= (1 - scale / 4) * step_norm) | (trial_norm <= floor)
             if np.all(ok | (step_norm == 0)):
                 break

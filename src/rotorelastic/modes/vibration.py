@@ -36,6 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.linalg import cholesky, eigh, solve_triangular
 
 from rotorelastic.beam.model import Blade, BladeModel, assemble
 from rotorelastic.errors import InputError
@@ -184,6 +185,8 @@ def _eigen(stiffness: NDArray, mass: NDArray, n_modes: int) -> tuple[NDArray, ND
     """
     k = (stiffness + np.swapaxes(stiffness, -1, -2)) / 2
     m = (mass + np.swapaxes(mass, -1, -2)) / 2
+    if k.ndim == 2:
+        return _eigen_single(k, m, n_modes)
     try:
         lk = np.linalg.cholesky(k)
     except np.linalg.LinAlgError:
@@ -196,7 +199,34 @@ def _eigen(stiffness: NDArray, mass: NDArray, n_modes: int) -> tuple[NDArray, ND
         return _eigen_on_mass(k, m, n_modes)
     shapes = np.linalg.solve(np.swapaxes(lk, -1, -2), y)  # x^T K x = 1, x^T M x = mu
     shapes = shapes / np.sqrt(mu)[..., None, :]
-    return 1.0 / mu, shapes
+    return 1.0 / mu, _signed(shapes)
+
+
+def _eigen_single(k: NDArray, m: NDArray, n_modes: int) -> tuple[NDArray, NDArray]:
+    """:func:`_eigen` for one matrix pair: triangular solves and only the wanted
+    eigenpairs of the inverse form (LAPACK syevr on an index range)."""
+    try:
+        lk = cholesky(k, lower=True, check_finite=False)
+    except np.linalg.LinAlgError:
+        return _eigen_on_mass(k, m, n_modes)
+    b = solve_triangular(lk, m, lower=True, check_finite=False)
+    b = solve_triangular(lk, b.T, lower=True, check_finite=False)
+    n = b.shape[0]
+    count = min(n_modes, n)
+    mu, y = eigh((b + b.T) / 2, subset_by_index=(n - count, n - 1), driver="evr",
+                 check_finite=False)
+    mu, y = mu[::-1], y[:, ::-1]
+    if np.any(mu <= 0.0):
+        return _eigen_on_mass(k, m, n_modes)
+    shapes = solve_triangular(lk, y, lower=True, trans="T", check_finite=False)
+    return 1.0 / mu, _signed(shapes / np.sqrt(mu)[None, :])
+
+
+def _signed(shapes: NDArray) -> NDArray:
+    """Mode shapes with a fixed sign: the largest entry of each is positive (LAPACK's
+    sign depends on the driver and the build)."""
+    big = np.take_along_axis(shapes, np.argmax(np.abs(shapes), axis=-2)[..., None, :], -2)
+    return shapes * np.where(big < 0.0, -1.0, 1.0)
 
 
 def _eigen_on_mass(k: NDArray, m: NDArray, n_modes: int) -> tuple[NDArray, NDArray]:
@@ -214,7 +244,7 @@ def _eigen_on_mass(k: NDArray, m: NDArray, n_modes: int) -> tuple[NDArray, NDArr
     lam, y = np.linalg.eigh((a + np.swapaxes(a, -1, -2)) / 2)
     lam, y = lam[..., :n_modes], y[..., :n_modes]
     shapes = np.linalg.solve(np.swapaxes(chol, -1, -2), y)
-    return lam, shapes
+    return lam, _signed(shapes)
 
 
 def _fractions(model: BladeModel, mass: NDArray, shapes: NDArray) -> NDArray:

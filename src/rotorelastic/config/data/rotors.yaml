@@ -83,3 +83,36 @@ fullscale_rotor:
     layup: fullscale_baseline
     nonstructural_mass:
       - {mass_per_length: "2.58585 kg/m", y: "0 in", z: "0 in", polar_inertia: "0.0293234 kg*m"}
+uh60a:
+  description: >-
+    UH-60A main rotor blade, articulated (coincident flap and lag hinges at 15 in), from a
+    spanwise structural table: blades/uh60a.csv (47 stations; provenance in
+    docs/presets.md). Structure: the DYMORE UH-60A blade of Yeo as distributed with the
+    SONATA package (dymore_uh60a_rotor_blade.dat, "from UH60_trim/Model/PropertyBladeYEO.dat"):
+    EA, flap and lag EI, GJ, mass, section inertias I_22 (flap) and I_33 (lag), chordwise
+    centre of mass (+ toward the leading edge, as stored), structural twist; its first
+    station extended inboard to the hinge (Davis 1981 gives the same root segment from
+    r = 0.3855 m). Rotor: R = 8.1787 m (26.83 ft), 4 blades, chord 0.527 m (1.73 ft),
+    27 rad/s. Not in the table and so not modelled: the swept tip (20 deg from 0.93 R)
+    and its aerodynamic offset, the SC1095/SC1094 R8 airfoils (NACA 0012 here), the
+    pitch-link and elastomeric-bearing stiffnesses (torsion is clamped at the hinge) and
+    the lag damper (give blade.root.lag_damper before reading a lag damping). The Lock
+    number is the one sea-level air gives this blade (rho = 1.225 kg/m^3, a = 5.73 /rad,
+    c = 0.527 m, I_b about the rotation axis from the table). No vehicle.
+  rotor:
+    blades: 4
+    radius: "8.1786984 m"         # the DYMORE beam end, 0.81786984 + 7.36082856 m
+    chord: "0.527 m"
+    rotor_speed: "27 rad/s"
+    lock_number: 6.888             # rho a c R^4 / I_b, I_b = 2403 kg m^2 from the table
+    solidity: 0.08204              # N c / (pi R)
+    hub_length: "0.381 m"          # hinge offset, 15 in
+    precone: "0 deg"
+    pretwist: "0 deg"
+  blade:
+    stations: blades/uh60a.csv
+    interpolation: linear
+    min_elements: 20
+    root: {flap_hinge: true, lag_hinge: true}
+  flight:
+    ct_sigma: 0.08
