@@ -25,9 +25,15 @@ app.add_typer(aero_app, name="aero")
 
 
 
+_DEBUG = {"on": False}
+
+
 @app.callback()
-def _root() -> None:
+def _root(
+    debug: bool = typer.Option(False, "--debug", help="Show Python tracebacks of failures"),
+) -> None:
     """Aeroelastic analysis of composite hingeless helicopter rotors."""
+    _DEBUG["on"] = debug
 
 
 from rotorelastic.cli import modes as _modes  # noqa: E402,F401  (registers commands)
@@ -46,7 +52,12 @@ def _message(exc: BaseException) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point: run the app, turning input errors into exit status 2."""
+    """Entry point: run the app, turning input errors into exit status 2.
+
+    Exit codes: 0 done, 2 bad input (or an output path that cannot be written), 3 no
+    convergence, 1 an internal error (its traceback with ``--debug``), 130 interrupted.
+    """
+    _DEBUG["on"] = "--debug" in (sys.argv[1:] if argv is None else argv)
     try:
         app(args=argv, standalone_mode=False)
     except InputError as exc:
@@ -60,13 +71,27 @@ def main(argv: list[str] | None = None) -> int:
     except typer.Abort:
         print("aborted", file=sys.stderr)
         return 130
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except MemoryError:
+        print("error: out of memory", file=sys.stderr)
+        return 1
     except Exception as exc:
         # Usage errors of the command-line parser carry their own message and exit code.
         code = getattr(exc, "exit_code", None)
         if callable(getattr(exc, "show", None)) and isinstance(code, int):
             exc.show()
             return int(exc.exit_code)
-        raise
+        if _DEBUG["on"]:
+            raise
+        if isinstance(exc, OSError):
+            where = exc.filename or "a file"
+            print(f"error: {where}: {exc.strerror or exc}", file=sys.stderr)
+            return 2
+        print(f"error: internal error ({type(exc).__name__}: {exc}); run with --debug for "
+              "the traceback and please report it", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -20,6 +20,7 @@ import typer
 from rotorelastic.aero import attached_flow_state_space, time_constant_factors
 from rotorelastic.aero.indicial import IndicialSet
 from rotorelastic.aero.theodorsen import theodorsen_function
+from rotorelastic.cli._options import output_path
 from rotorelastic.errors import InputError
 from rotorelastic.inflow import Drees
 
@@ -42,9 +43,7 @@ def _constant_set(name: str) -> IndicialSet:
 
 
 def _png(path: Path | None) -> Path | None:
-    if path is not None and path.suffix.lower() != ".png":
-        raise InputError("--plot", str(path), "a file name ending in .png")
-    return path
+    return output_path("--plot", path, (".png",))
 
 
 @aero_app.command()

@@ -13,6 +13,7 @@ from rich.console import Console
 from rich.table import Table
 
 from rotorelastic.cli import app
+from rotorelastic.cli._options import PLOT_SUFFIXES, output_path, parse_range
 from rotorelastic.config import build_blade, build_section, from_unit, load_case, to_unit
 from rotorelastic.errors import InputError
 from rotorelastic.modes import Modes, fan_plot, rotating_modes
@@ -139,16 +140,7 @@ def _options(result) -> str:
 
 
 def _rpm_range(text: str) -> np.ndarray:
-    try:
-        parts = [float(p) for p in text.split(":")]
-    except ValueError:
-        raise InputError("--rpm", text, "expected START:STOP:STEP in rpm, e.g. 0:800:25") from None
-    if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0] or parts[0] < 0:
-        raise InputError(
-            "--rpm", text, "expected START:STOP:STEP with 0 <= START <= STOP, STEP > 0"
-        )
-    start, stop, step = parts
-    return np.arange(start, stop + 0.5 * step, step)
+    return parse_range("--rpm", text, 0.0, 1e5, unit="rpm", single=False)
 
 
 @app.command()
@@ -170,6 +162,7 @@ def fanplot(
 ) -> None:
     """Frequencies against rotor speed (fan, or Campbell, diagram)."""
     speeds = _rpm_range(rpm)
+    output_path("--plot", plot, PLOT_SUFFIXES)
     _positive("--modes", n_modes)
     cfg = load_case(case)
     blade = build_blade(cfg, _shear(shear), elements)

@@ -10,6 +10,7 @@ from typing import Annotated
 import typer
 
 from rotorelastic.cli import app
+from rotorelastic.cli._options import output_path
 from rotorelastic.config import from_unit, load_case_data, to_unit
 
 
@@ -170,6 +171,7 @@ def reproduce(
     from rotorelastic.plots.section import shear_factor_bars
     from rotorelastic.study.reproduce import fan_dataset, frequency_table, section_table
 
+    output_path("--out", out, directory=True)
     start = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
     figures = out / "figures"

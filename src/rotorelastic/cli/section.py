@@ -12,6 +12,7 @@ from rich.console import Console
 from rich.table import Table
 
 from rotorelastic.cli import app
+from rotorelastic.cli._options import PLOT_SUFFIXES, output_path
 from rotorelastic.config import build_box, build_section, load_case, preset_layups
 from rotorelastic.config.build import SectionModel, station_sections
 from rotorelastic.config.schema import BoxSectionSpec
@@ -140,6 +141,7 @@ def section(
     A spanwise blade lists every station (stiffnesses, couplings, shear factors, mass);
     ``--station N`` gives one station in full.
     """
+    output_path("--plot", plot, PLOT_SUFFIXES)
     cfg = load_case(case)
     model_shear = None
     if shear is not None:

@@ -12,6 +12,7 @@ from rich.console import Console
 from rich.table import Table
 
 from rotorelastic.cli import app
+from rotorelastic.cli._options import PLOT_SUFFIXES, output_path, parse_range
 from rotorelastic.config import load_case
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
@@ -26,16 +27,13 @@ AERO_CHOICES = ("quasi-steady", "unsteady")
 
 
 def _range(name: str, text: str) -> np.ndarray:
-    try:
-        parts = [float(p) for p in text.split(":")]
-    except ValueError:
-        raise InputError(name, text, "a value or START:STOP:STEP, e.g. 0:0.4:0.05") from None
-    if len(parts) == 1:
-        return np.array(parts)
-    if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0] or parts[0] < 0:
-        raise InputError(name, text, "START:STOP:STEP with 0 <= START <= STOP and STEP > 0")
-    start, stop, step = parts
-    return np.round(np.arange(start, stop + 0.5 * step, step), 10)
+    """Advance ratios (0 to 1) or thrust coefficients C_T/sigma (0 to 0.3)."""
+    if name == "--ct-sigma":
+        values = parse_range(name, text, 0.0, 0.3)
+        if values.min() <= 0.0:
+            raise InputError(name, text, "C_T/sigma > 0")
+        return values
+    return parse_range(name, text, 0.0, 1.0)
 
 
 def _enum(name: str, value: str, kind: type, allowed: str):
@@ -133,6 +131,7 @@ def stability(
 ) -> None:
     """Aeroelastic stability (lag damping) of the trimmed rotor over advance ratio."""
     mus = _range("--mu", mu)
+    output_path("--plot", plot, PLOT_SUFFIXES)
     cfg = load_case(case)
     if ct_sigma is None:
         if cfg.flight is None:

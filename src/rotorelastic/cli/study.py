@@ -11,6 +11,7 @@ import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from rotorelastic.cli import app
+from rotorelastic.cli._options import output_path
 from rotorelastic.config import load_sweep
 from rotorelastic.errors import InputError
 from rotorelastic.study.analyses import PointAnalysis, check_point
@@ -33,6 +34,7 @@ def sweep(
     json_out: Annotated[bool, typer.Option("--json", help="Print the report as JSON")] = False,
 ) -> None:
     """Run an analysis over a grid; finished points are kept, reruns resume."""
+    output_path("--out", out, directory=True)
     cfg = load_sweep(spec)
     grid = Grid(cfg.axes, cfg.fixed)
     kind = PointAnalysis(cfg.analysis)

@@ -11,6 +11,7 @@ import numpy as np
 import typer
 
 from rotorelastic.cli import app
+from rotorelastic.cli._options import PLOT_SUFFIXES, output_path
 from rotorelastic.config import build_rotor_model, load_case
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
@@ -69,6 +70,8 @@ def trim_command(
     save: Annotated[Path | None, typer.Option(help="Save the results (netCDF)")] = None,
 ) -> None:
     """Coupled trim and periodic blade response at one advance ratio."""
+    output_path("--plot", plot, PLOT_SUFFIXES)
+    output_path("--save", save, (".nc",))
     if modes < 1:
         raise InputError("--modes", modes, "must be positive")
     cfg = load_case(case)

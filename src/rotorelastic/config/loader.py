@@ -22,8 +22,57 @@ from rotorelastic.config.schema import Case, MaterialSpec, WallsSpec
 from rotorelastic.errors import InputError
 
 
+MAX_YAML_NODES = 200_000
+"""Largest document a case or sweep file may expand to (aliases counted each time they
+are used), which bounds the work of 'billion laughs' alias bombs."""
+
+
+MAX_FILE_BYTES = 50_000_000
+
+
+def read_text_file(path: Path, field: str) -> str:
+    """A UTF-8 text file's contents, or an InputError naming the file (not text, too large,
+    unreadable)."""
+    try:
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise InputError(field, str(path), f"a text file under {MAX_FILE_BYTES // 10**6} MB")
+        data = path.read_bytes()
+    except OSError as exc:
+        raise InputError(field, str(path), "a readable file", exc.strerror or str(exc)) from None
+    if b"\x00" in data:
+        raise InputError(field, str(path), "a text file (this one is binary)")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise InputError(field, str(path), "a UTF-8 text file",
+                         f"undecodable byte at offset {exc.start}") from None
+
+
+def _count_nodes(node: yaml.Node, limit: int) -> int:
+    """Nodes of a composed document with every alias expanded, stopping past ``limit``."""
+    count, stack = 0, [node]
+    while stack:
+        n = stack.pop()
+        count += 1
+        if count > limit:
+            return count
+        if isinstance(n, yaml.SequenceNode):
+            stack.extend(n.value)
+        elif isinstance(n, yaml.MappingNode):
+            for key, value in n.value:
+                stack.extend((key, value))
+    return count
+
+
 def _read_yaml_text(text: str, source: str) -> Any:
     try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+        if node is not None and _count_nodes(node, MAX_YAML_NODES) > MAX_YAML_NODES:
+            raise InputError(
+                source, f"more than {MAX_YAML_NODES} YAML nodes once aliases are expanded",
+                "a case-sized document (alias expansion is bounded)",
+            )
         return yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
@@ -125,6 +174,8 @@ def load_case_data(data: Mapping[str, Any] | None, source: str = "case") -> Case
         raise InputError(source, type(data).__name__, "a case file must be a mapping of keys")
     preset = data.get("preset")
     if preset is not None:
+        if not isinstance(preset, str):
+            raise InputError("preset", preset, f"a preset name: {', '.join(preset_rotor_names())}")
         rotors = _data("rotors.yaml")
         if preset not in rotors:
             raise InputError("preset", preset, f"known presets: {', '.join(rotors)}")
@@ -166,7 +217,7 @@ def read_case_data(path: str | Path) -> dict[str, Any]:
     p = Path(path)
     if not p.is_file():
         raise InputError("case file", str(p), "must be an existing YAML file")
-    data = _read_yaml_text(p.read_text("utf-8"), str(p))
+    data = _read_yaml_text(read_text_file(p, "case file"), str(p))
     if isinstance(data, Mapping) and isinstance(data.get("blade"), Mapping):
         blade = dict(data["blade"])
         if "airfoil" in blade:
@@ -291,10 +342,7 @@ def read_stations_csv(path: str | Path) -> list[dict[str, Any]]:
     p = Path(path)
     if not p.is_file():
         raise InputError("blade.stations", str(p), "an existing CSV file of stations")
-    try:
-        text = p.read_text("utf-8")
-    except UnicodeDecodeError:
-        raise InputError("blade.stations", str(p), "a UTF-8 text (CSV) file") from None
+    text = read_text_file(p, "blade.stations")
     rows = [r for r in csv.reader(text.splitlines()) if any(c.strip() for c in r)]
     if len(rows) < 2:
         raise InputError(f"{p}:1", "(no units row)", "a header row, a units row, then stations")
@@ -373,7 +421,7 @@ def load_sweep(path: str | Path):
     p = Path(path)
     if not p.is_file():
         raise InputError("sweep file", str(p), "must be an existing YAML file")
-    spec = _validate(SweepSpec, _read_yaml_text(p.read_text("utf-8"), str(p)))
+    spec = _validate(SweepSpec, _read_yaml_text(read_text_file(p, "sweep file"), str(p)))
     case = spec.fixed.get("case")
     if isinstance(case, str):
         target = p.parent / case

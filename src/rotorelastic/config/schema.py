@@ -9,7 +9,14 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationInfo,
+    field_validator,
+)
 from pydantic_core import PydanticCustomError
 
 from rotorelastic.config.units import parse_quantity
@@ -236,18 +243,42 @@ class BladeSpec(Strict):
 
 
 class RotorSpec(Strict):
-    """Main rotor (the seed's Table 1)."""
+    """Main rotor (the seed's Table 1). Bounds are physical: a rotor of 1 to 20 blades, a
+    radius up to 100 m, a tip speed below 700 m/s, a chord and a hub length below the
+    radius."""
 
-    blades: int = Field(gt=0)
-    radius: Length
-    chord: Length
-    rotor_speed: AngularVelocity
-    lock_number: float = Field(gt=0)
+    blades: int = Field(gt=0, le=20)
+    radius: Length = Field(gt=0.0, le=100.0)
+    chord: Length = Field(gt=0.0)
+    rotor_speed: AngularVelocity = Field(gt=0.0)
+    lock_number: float = Field(gt=0, le=50.0)
     solidity: float = Field(gt=0, lt=1)
-    hub_length: Length = 0.0
-    precone: Angle = 0.0
-    pretwist: Angle = 0.0
-    mass_per_length: MassPerLength | None = None
+    hub_length: Length = Field(0.0, ge=0.0)
+    precone: Angle = Field(0.0, ge=-0.5236, le=0.5236, description="|precone| <= 30 deg")
+    pretwist: Angle = Field(0.0, ge=-1.5708, le=1.5708, description="|pretwist| <= 90 deg")
+    mass_per_length: MassPerLength | None = Field(None, gt=0.0)
+
+    @field_validator("chord", "hub_length")
+    @classmethod
+    def _below_radius(cls, value: float, info: ValidationInfo) -> float:
+        radius = info.data.get("radius")
+        if radius is not None and value >= radius:
+            raise PydanticCustomError(
+                "below_radius", "must be smaller than the radius ({radius} m)",
+                {"radius": f"{radius:.6g}"},
+            )
+        return value
+
+    @field_validator("rotor_speed")
+    @classmethod
+    def _tip_speed(cls, value: float, info: ValidationInfo) -> float:
+        radius = info.data.get("radius")
+        if radius is not None and value * radius > 700.0:
+            raise PydanticCustomError(
+                "tip_speed", "gives a tip speed of {v} m/s (at most 700 m/s)",
+                {"v": f"{value * radius:.0f}"},
+            )
+        return value
 
 
 class VehicleSpec(Strict):

@@ -7,6 +7,8 @@ rad/s for rotor speed).
 
 from __future__ import annotations
 
+import math
+
 from functools import cache
 from typing import Final
 
@@ -62,7 +64,24 @@ _EXAMPLES: Final[dict[str, str]] = {
 def registry() -> pint.UnitRegistry:
     """The package's one unit registry."""
     ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+    ureg.define("rev = revolution")
     return ureg
+
+
+_ANGLE_UNITS = ("radian", "degree", "rev", "turn", "cycle", "revolutions_per_minute",
+                "arcminute", "arcsecond", "gradian")
+
+
+def _angular_rate(quantity, text: str, field: str, allowed: str) -> float:
+    """An angular velocity in rad/s. A frequency in hertz is cycles per second
+    (2 pi rad/s per Hz); a bare 1/time carries no angle and is refused as ambiguous."""
+    units = " ".join(str(name) for name, _ in quantity.unit_items())
+    if "hertz" in units:
+        return float(quantity.to("1/s").magnitude) * 2.0 * math.pi
+    if not any(a in units for a in _ANGLE_UNITS):
+        raise InputError(field, text, allowed + " (a rate without an angle is ambiguous: "
+                         "write rad/s, rpm or Hz)")
+    return float(quantity.to("rad/s").magnitude)
 
 
 def parse_quantity(text: object, dimension: str, field: str) -> float:
@@ -107,6 +126,9 @@ def parse_quantity(text: object, dimension: str, field: str) -> float:
     if not isinstance(quantity, ureg.Quantity) or quantity.unitless:
         raise InputError(field, text, allowed + " (no unit given)")
     try:
+        if dimension == "angular_velocity":
+            quantity.to(si)  # the dimension check
+            return _angular_rate(quantity, text, field, allowed)
         value = quantity.to(si).magnitude
     except pint.errors.DimensionalityError:
         raise InputError(

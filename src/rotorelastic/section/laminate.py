@@ -242,6 +242,14 @@ class _LayupParser:
             raise self.fail("a repeat count must be at least 1", self.pos - match.end())
         return value
 
+    def times(self, group: tuple[float, ...], count: int, start: int) -> tuple[float, ...]:
+        """``group`` repeated ``count`` times, refusing laminates beyond MAX_PLIES."""
+        if len(group) * count > MAX_PLIES:
+            raise self.fail(
+                f"{len(group) * count} plies: a wall laminate has at most {MAX_PLIES}", start
+            )
+        return group * count
+
     def parse(self) -> tuple[float, ...]:
         self.expect("[")
         angles = self.sequence()
@@ -252,13 +260,14 @@ class _LayupParser:
             if nxt in ("T", "t"):
                 self.pos += 1
             else:
+                start = self.pos
                 count = self.integer() if nxt.isdigit() else 1
                 if self.peek() in ("s", "S"):
                     self.pos += 1
-                    stack = angles * count
+                    stack = self.times(angles, 2 * count, start)[: len(angles) * count]
                     angles = stack + stack[::-1]
                 elif nxt.isdigit():
-                    angles = angles * count
+                    angles = self.times(angles, count, start)
                 else:
                     raise self.fail("expected a repeat count, 's' or 'T' after '_'")
         if self.peek():
@@ -282,7 +291,8 @@ class _LayupParser:
             group = self.angle()
         if self.peek() == "_":
             self.pos += 1
-            group = group * self.integer()
+            start = self.pos
+            group = self.times(group, self.integer(), start)
         return group
 
     def angle(self) -> tuple[float, ...]:
@@ -304,6 +314,10 @@ class _LayupParser:
         if not -90.0 <= value <= 90.0:
             raise self.fail(f"ply angle {value:g} deg is outside [-90, 90]", start)
         return (value,)
+
+
+MAX_PLIES = 1000
+"""Most plies a wall laminate may have (a bound on repeat counts)."""
 
 
 def parse_layup(text: str, field: str = "layup") -> tuple[float, ...]:

@@ -205,6 +205,9 @@ def tailor(
         raise InputError("advance_ratios", mus, "at least one advance ratio")
     if max_evaluations < 4:
         raise InputError("max_evaluations", max_evaluations, "at least 4 (COBYLA, 2 angles)")
+    if reference is not None and reference not in preset_layups():
+        raise InputError("reference", reference, f"a preset layup: {', '.join(preset_layups())}")
+    with_walls(case, wall_layups(0.0, 0.0, pattern))  # a case tailoring can change
     history: list[Design] = []
     cache: dict[tuple[float, float], Design] = {}
 

@@ -1,0 +1,77 @@
+"""Checks of command-line values shared by the commands (ranges, output paths)."""
+
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from rotorelastic.errors import InputError
+
+MAX_RANGE_POINTS = 1000
+PLOT_SUFFIXES = (".png", ".pdf", ".svg")
+
+
+def parse_range(name: str, text: str, low: float, high: float, unit: str = "",
+                single: bool = True) -> np.ndarray:
+    """Values of ``START:STOP:STEP`` (or one value when ``single``), finite, within
+    [low, high], at most MAX_RANGE_POINTS of them."""
+    form = "a value or START:STOP:STEP" if single else "START:STOP:STEP"
+    example = f"{form}{' in ' + unit if unit else ''}, within [{low:g}, {high:g}]"
+    try:
+        parts = [float(p) for p in str(text).split(":")]
+    except ValueError:
+        raise InputError(name, text, example) from None
+    if not all(math.isfinite(p) for p in parts):
+        raise InputError(name, text, f"finite numbers: {example}")
+    if len(parts) == 1 and single:
+        values = np.array(parts)
+    else:
+        if len(parts) != 3 or parts[2] <= 0 or parts[1] < parts[0]:
+            raise InputError(name, text, f"START:STOP:STEP with START <= STOP, STEP > 0; {example}")
+        start, stop, step = parts
+        count = math.floor((stop - start) / step + 0.5) + 1
+        if count > MAX_RANGE_POINTS:
+            raise InputError(name, text, f"at most {MAX_RANGE_POINTS} points (this is {count})")
+        values = np.round(start + step * np.arange(count), 10)
+    if values.min() < low or values.max() > high:
+        raise InputError(name, text, example)
+    return values
+
+
+def output_path(name: str, path: Path | None, suffixes: tuple[str, ...] | None = None,
+                directory: bool = False) -> Path | None:
+    """Refuse an output path that cannot be written, before any work: a missing or
+    read-only folder, a folder where a file is wanted (or the reverse), an unknown plot
+    format."""
+    if path is None:
+        return None
+    p = Path(path)
+    if suffixes is not None and p.suffix.lower() not in suffixes:
+        raise InputError(name, str(p), f"a file ending in {', '.join(suffixes)}")
+    if directory:
+        if p.exists() and not p.is_dir():
+            raise InputError(name, str(p), "a folder (this is a file)")
+        parent = p if p.exists() else _existing_parent(p)
+    else:
+        if p.is_dir():
+            raise InputError(name, str(p), "a file name (this is a folder)")
+        parent = p.parent if str(p.parent) else Path(".")
+        if not parent.is_dir():
+            raise InputError(name, str(p), f"a file in an existing folder ({parent} is missing)")
+    if not os.access(parent, os.W_OK):
+        raise InputError(name, str(p), f"a writable place ({parent} is read-only)")
+    if p.exists() and not p.is_dir() and not os.access(p, os.W_OK):
+        raise InputError(name, str(p), "a writable file (this one is read-only)")
+    return p
+
+
+def _existing_parent(p: Path) -> Path:
+    for parent in p.absolute().parents:
+        if parent.exists():
+            if not parent.is_dir():
+                raise InputError("output", str(p), f"a path under a folder ({parent} is a file)")
+            return parent
+    return Path("/")
