@@ -18,6 +18,7 @@ def test_unsteady_stability_json_in_hover(capsys):
     assert doc["aero"] == "unsteady"
     row = doc["rows"][0]
     labels = [m["label"] for m in row["modes"]]
-    assert "lag 1" in labels and "aero" in labels  # the aerodynamic modes are listed too
+    assert "lag 1" in labels and "aero 1" in labels  # the aerodynamic modes are listed too
+    assert len(set(labels)) == len(labels)  # labels are unique
     assert 0.6 < row["lag_frequency_per_rev"] < 0.75
     assert 0.0 < row["lag_damping_per_rev"] < 0.1

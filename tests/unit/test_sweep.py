@@ -127,3 +127,77 @@ def test_cli_sweep_killed_and_resumed(tmp_path):
     assert report["skipped"] == finished and report["computed"] == 16 - finished
     assert report["failed"] == 0
     assert Path(report["dataset"]).exists()
+
+
+def _point_files(store):
+    return sorted(store.path.glob("point-*.json"))
+
+
+@pytest.mark.parametrize("damage", ["truncate", "garbage", "empty", "checksum", "binary"])
+def test_a_corrupt_point_file_is_detected_set_aside_and_recomputed(tmp_path, damage):
+    store = Store(tmp_path / "s")
+    run_sweep(square, GRID, store)
+    victim = _point_files(store)[1]
+    text = victim.read_text()
+    if damage == "truncate":
+        victim.write_text(text[: len(text) // 2])
+    elif damage == "garbage":
+        victim.write_text("{not json")
+    elif damage == "empty":
+        victim.write_text("")
+    elif damage == "binary":
+        victim.write_bytes(b"\x00\xff\xfe")
+    else:  # a valid document whose result was edited: the checksum no longer holds
+        victim.write_text(text.replace('"y":', '"y": 1e6, "z":', 1))
+    report = run_sweep(square, GRID, store)
+    assert (report.computed, report.corrupt) == (1, 1)
+    assert (victim.parent / (victim.name + ".corrupt")).exists()
+    ds = collect(GRID, store)
+    assert np.isfinite(ds["y"].values).sum() == 8  # every ok point is back
+
+
+def test_a_store_of_another_format_is_refused_with_its_reason(tmp_path):
+    store = Store(tmp_path / "s")
+    run_sweep(square, GRID, store)
+    meta = store.path / "sweep.json"
+    meta.write_text(meta.read_text().replace('"version": 2', '"version": 1'))
+    with pytest.raises(InputError) as err:
+        run_sweep(square, GRID, store)
+    assert "format" in err.value.allowed
+
+
+def test_a_second_sweep_into_a_held_store_is_refused(tmp_path):
+    store = Store(tmp_path / "s")
+    store.open(GRID)
+    with store.lock():
+        with pytest.raises(InputError) as err:
+            run_sweep(square, GRID, store)
+        assert str(os.getpid()) in err.value.allowed
+    # released: the sweep runs
+    assert run_sweep(square, GRID, store).computed == 10
+
+
+def test_a_stale_lock_of_a_dead_process_is_taken_over(tmp_path):
+    import socket
+
+    store = Store(tmp_path / "s")
+    store.open(GRID)
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True, check=True)
+    (store.path / "sweep.lock").write_text(
+        json.dumps({"pid": int(dead.stdout), "host": socket.gethostname()}))
+    assert run_sweep(square, GRID, store).computed == 10
+    assert not (store.path / "sweep.lock").exists()
+
+
+def nan_point(params):
+    return {"y": float("nan") if params["x"] == 1 else 1.0, "label": "text is fine"}
+
+
+def test_non_finite_results_are_failures_naming_the_quantity(tmp_path):
+    grid = Grid({"x": [0, 1]})
+    store = Store(tmp_path / "s")
+    report = run_sweep(nan_point, grid, store)
+    assert report.failed == 1
+    ds = collect(grid, store)
+    assert "non-finite results: y" in str(ds["error"].sel(x=1).values)

@@ -57,11 +57,17 @@ def main(argv: list[str] | None = None) -> int:
     Exit codes: 0 done, 2 bad input (or an output path that cannot be written), 3 no
     convergence, 1 an internal error (its traceback with ``--debug``), 130 interrupted.
     """
+    from rotorelastic.config.loader import LOADED_CASE
+
     _DEBUG["on"] = "--debug" in (sys.argv[1:] if argv is None else argv)
+    LOADED_CASE["path"] = None
     try:
         app(args=argv, standalone_mode=False)
     except InputError as exc:
-        print(f"error: {_message(exc)}", file=sys.stderr)
+        case = LOADED_CASE["path"]
+        where = "" if case is None or exc.field.startswith("-") or case in str(exc) else (
+            f"{case}: ")
+        print(f"error: {where}{_message(exc)}", file=sys.stderr)
         return 2
     except SolutionError as exc:
         print(f"error: the analysis did not converge: {exc}", file=sys.stderr)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -61,11 +62,21 @@ def output_path(name: str, path: Path | None, suffixes: tuple[str, ...] | None =
         parent = p.parent if str(p.parent) else Path(".")
         if not parent.is_dir():
             raise InputError(name, str(p), f"a file in an existing folder ({parent} is missing)")
-    if not os.access(parent, os.W_OK):
-        raise InputError(name, str(p), f"a writable place ({parent} is read-only)")
+    if not os.access(parent, os.W_OK) or not _can_create(parent):
+        raise InputError(name, str(p), f"a writable place (cannot create files in {parent})")
     if p.exists() and not p.is_dir() and not os.access(p, os.W_OK):
         raise InputError(name, str(p), "a writable file (this one is read-only)")
     return p
+
+
+def _can_create(folder: Path) -> bool:
+    """Whether a file can be created in ``folder`` (a probe: permissions alone do not tell
+    for pseudo file systems such as /proc)."""
+    try:
+        with tempfile.NamedTemporaryFile(dir=folder, prefix=".rotorelastic-probe-"):
+            return True
+    except OSError:
+        return False
 
 
 def _existing_parent(p: Path) -> Path:

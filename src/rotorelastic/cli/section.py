@@ -46,6 +46,7 @@ def section_document(name: str, model: SectionModel) -> dict[str, Any]:
         "order": list(GENERALIZED_STRAINS),
         "stiffness": _clean(p.stiffness),
         "shear_model": p.shear_model.value,
+        "beam_shear_dof": p.shear_model.value != "none",
         "shear_correction": {
             "chordwise": p.shear_correction[0],
             "flapwise": p.shear_correction[1],
@@ -114,6 +115,9 @@ def _print_table(doc: dict[str, Any], console: Console) -> None:
     for r in rows:
         info.add_row(*r)
     console.print(info)
+    if not doc["beam_shear_dof"]:
+        console.print("shear model none: the beam drops the transverse shear DOF (shear-rigid "
+                      "sections); the GA rows above are not used")
 
 
 @app.command()

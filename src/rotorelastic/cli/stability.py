@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 from pathlib import Path
 from typing import Annotated, Any
@@ -45,8 +46,27 @@ def _enum(name: str, value: str, kind: type, allowed: str):
 
 def stability_rows(cfg: Any, mu: np.ndarray, ct_sigma: np.ndarray, aero: str,
                    shear: ShearModel | None, method: StabilityMethod,
-                   trim_kind: str = "wind-tunnel") -> list[dict[str, Any]]:
-    """One row per (C_T/sigma, mu) condition (the JSON of docs/cli.md)."""
+                   trim_kind: str = "wind-tunnel", progress: bool = False) -> list[dict[str, Any]]:
+    """One row per (C_T/sigma, mu) condition (the JSON of docs/cli.md); ``progress``
+    shows a bar on stderr when there is more than one condition."""
+    with _progress(progress and len(mu) * len(ct_sigma) > 1, len(mu) * len(ct_sigma)) as tick:
+        return _stability_rows(cfg, mu, ct_sigma, aero, shear, method, trim_kind, tick)
+
+
+@contextlib.contextmanager
+def _progress(show: bool, total: int):
+    """A progress bar on stderr (stdout stays for results); yields the step function."""
+    if not show:
+        yield lambda: None
+        return
+    from rich.progress import Progress
+
+    with Progress(console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task("stability points", total=total)
+        yield lambda: bar.advance(task)
+
+
+def _stability_rows(cfg, mu, ct_sigma, aero, shear, method, trim_kind, tick):
     if aero not in AERO_CHOICES:
         raise InputError("--aero", aero, "must be quasi-steady or unsteady")
     if trim_kind not in ("propulsive", "wind-tunnel"):
@@ -55,7 +75,7 @@ def stability_rows(cfg: Any, mu: np.ndarray, ct_sigma: np.ndarray, aero: str,
         raise InputError("--trim", trim_kind, "unsteady aerodynamics runs with --trim wind-tunnel "
                          "(the propulsive trim uses quasi-steady loads)")
     if trim_kind == "propulsive":
-        return _propulsive_rows(cfg, mu, ct_sigma, shear, method)
+        return _propulsive_rows(cfg, mu, ct_sigma, shear, method, tick)
     if cfg.rotor is None:
         raise InputError("rotor", "(missing)", "the case needs a rotor (or preset: model_rotor)")
     rotor = stability_rotor(cfg, shear)
@@ -72,6 +92,7 @@ def stability_rows(cfg: Any, mu: np.ndarray, ct_sigma: np.ndarray, aero: str,
                 _, res = analyse(rotor, eq, method, reference)
             controls, reference = eq.controls, res
             rows.append(_row(m, cts, res, eq.flight.shaft_tilt, eq.controls))
+            tick()
     return rows
 
 
@@ -83,6 +104,12 @@ def _row(mu, ct_sigma, res, shaft_tilt: float, controls) -> dict[str, Any]:
         "lag_damping_per_rev": res.lag_damping,
         "lag_frequency_per_rev": res.lag_frequency,
         "shaft_tilt_deg": float(np.rad2deg(shaft_tilt)),
+        "least_damped": {
+            "label": res.labels[res.least_damped],
+            "damping_per_rev": float(res.damping[res.least_damped]),
+            "frequency_per_rev": float(res.frequency[res.least_damped]),
+        },
+        "unstable_modes": list(res.unstable),
         "controls_deg": {
             "collective": float(np.rad2deg(controls.collective)),
             "cosine": float(np.rad2deg(controls.cosine)),
@@ -95,7 +122,7 @@ def _row(mu, ct_sigma, res, shaft_tilt: float, controls) -> dict[str, Any]:
     }
 
 
-def _propulsive_rows(cfg, mu, ct_sigma, shear, method) -> list[dict[str, Any]]:
+def _propulsive_rows(cfg, mu, ct_sigma, shear, method, tick) -> list[dict[str, Any]]:
     """Rows about the propulsive trim of the case's helicopter (the seed's coupled trim)."""
     if cfg.vehicle is None:
         raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
@@ -111,6 +138,7 @@ def _propulsive_rows(cfg, mu, ct_sigma, shear, method) -> list[dict[str, Any]]:
             reference = res
             initial = tr.variable_history[-1] if len(tr.variable_history) else None
             rows.append(_row(m, cts, res, tr.shaft_tilt, tr.controls))
+            tick()
     return rows
 
 
@@ -141,9 +169,13 @@ def stability(
         cts = _range("--ct-sigma", ct_sigma)
     shear_model = None if shear is None else _enum("--shear", shear, ShearModel, "kim, unity, none")
     how = _enum("--method", method, StabilityMethod, "floquet, constant")
+    trim_note = ""
     if trim_kind is None:
         trim_kind = "wind-tunnel" if aero == "unsteady" else "propulsive"
-    rows = stability_rows(cfg, mus, cts, aero, shear_model, how, trim_kind)
+        if aero == "unsteady":
+            trim_note = " (the default with unsteady aerodynamics)"
+    rows = stability_rows(cfg, mus, cts, aero, shear_model, how, trim_kind,
+                          progress=not json_out)
     if plot is not None:
         from rotorelastic.plots.stability import damping_plot
 
@@ -157,10 +189,18 @@ def stability(
         doc = {"method": how.value, "aero": aero, "trim": trim_kind, "rows": rows}
         typer.echo(json.dumps(doc, indent=2))
         return
-    table = Table(title=f"Lag damping ({how.value}, {aero})")
-    for col in ("C_T/sigma", "mu", "lag damping /rev", "lag freq /rev", "shaft tilt deg"):
+    table = Table(title=f"Lag damping ({how.value}, {aero}, {trim_kind} trim{trim_note})")
+    for col in ("C_T/sigma", "mu", "lag damping /rev", "lag freq /rev", "shaft tilt deg",
+                "least damped", "/rev"):
         table.add_column(col, justify="right")
     for r in rows:
+        low = r["least_damped"]
         table.add_row(f"{r['ct_sigma']:.3f}", f"{r['mu']:.3f}", f"{r['lag_damping_per_rev']:.5f}",
-                      f"{r['lag_frequency_per_rev']:.4f}", f"{r['shaft_tilt_deg']:.2f}")
-    Console(width=110).print(table)
+                      f"{r['lag_frequency_per_rev']:.4f}", f"{r['shaft_tilt_deg']:.2f}",
+                      low["label"], f"{low['damping_per_rev']:.5f}")
+    console = Console(width=130)
+    console.print(table)
+    for r in rows:
+        if r["unstable_modes"]:
+            console.print(f"UNSTABLE at C_T/sigma = {r['ct_sigma']:.3f}, mu = {r['mu']:.3f}: "
+                          + ", ".join(r["unstable_modes"]))

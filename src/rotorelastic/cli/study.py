@@ -84,6 +84,7 @@ def sweep(
         "skipped": report.skipped,
         "computed": report.computed,
         "failed": report.failed,
+        "corrupt_recomputed": report.corrupt,
         "seconds": report.seconds,
         "store": str(out),
         "dataset": str(nc),
@@ -95,3 +96,6 @@ def sweep(
             f"{report.computed} computed, {report.skipped} already done, {report.failed} failed "
             f"in {report.seconds:.1f} s; results in {nc}"
         )
+    if report.corrupt:
+        typer.echo(f"warning: {report.corrupt} corrupt point files were set aside (*.corrupt) "
+                   "and recomputed", err=True)

@@ -8,7 +8,6 @@ rad/s for rotor speed).
 from __future__ import annotations
 
 import math
-
 from functools import cache
 from typing import Final
 

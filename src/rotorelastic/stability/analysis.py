@@ -76,7 +76,10 @@ class StabilityResult:
     vectors : ndarray, complex (N, m)
         Eigenvectors (Floquet modes at psi = 0, or constant-coefficient modes).
     labels : tuple of str
-        ``"<kind> <ordinal>"`` of the dominant basis mode (``"lag 1"``), or ``"aero"``.
+        Unique: ``"<kind> <ordinal>"`` of the basis mode assigned to the mode
+        (``"lag 1"``); a further structural mode dominated by the same basis mode is
+        ``"lag 1 #2"``; modes held by the aerodynamic states are ``"aero 1"``,
+        ``"aero 2"``, ...
     kinds : tuple of ModeKind or None
         Kind with the largest participation (None for aerodynamic modes).
     participation : ndarray (m, 4)
@@ -110,6 +113,16 @@ class StabilityResult:
         if not idx:
             raise InputError("mode", label, f"modes present: {', '.join(self.labels)}")
         return min(idx, key=lambda i: self.damping[i])
+
+    @property
+    def least_damped(self) -> int:
+        """Position of the least damped mode of all (structural or aerodynamic)."""
+        return int(np.argmin(self.damping))
+
+    @property
+    def unstable(self) -> tuple[str, ...]:
+        """Labels of every mode with negative damping."""
+        return tuple(lab for lab, d in zip(self.labels, self.damping, strict=True) if d < 0.0)
 
     @property
     def lag_damping(self) -> float:
@@ -171,12 +184,23 @@ def _labels(system: PeriodicLinearSystem, by_mode: FloatArray, by_kind: FloatArr
         for i, j in zip(rows, cols, strict=True):
             assigned[structural[i]] = ordinal[int(j)]
     labels, kinds = [], []
+    seen: dict[str, int] = {}
+    n_aero = 0
     for m in range(by_mode.shape[0]):
         if share[m] < 0.5:
-            labels.append(AERO_LABEL)
+            n_aero += 1
+            labels.append(f"{AERO_LABEL} {n_aero}")
             kinds.append(None)
             continue
-        labels.append(assigned.get(m, ordinal[int(np.argmax(by_mode[m]))]))
+        label = assigned.get(m)
+        if label is None:
+            # more structural modes than basis modes (aerodynamic states couple in): name
+            # the extra ones after their dominant basis mode, numbered so that no two
+            # modes share a label
+            base = ordinal[int(np.argmax(by_mode[m]))]
+            seen[base] = seen.get(base, 1) + 1
+            label = f"{base} #{seen[base]}"
+        labels.append(label)
         kinds.append(KINDS[int(np.argmax(by_kind[m]))])
     return tuple(labels), tuple(kinds)
 

@@ -20,6 +20,7 @@ import hashlib
 import itertools
 import json
 import os
+import socket
 import tempfile
 import time
 import traceback
@@ -36,7 +37,8 @@ from rotorelastic.errors import InputError
 Analysis = Callable[[dict[str, Any]], Mapping[str, Any]]
 """A function of a point's parameters returning flat results (numbers or short lists)."""
 
-STORE_VERSION = 1
+STORE_VERSION = 2
+"""Format of the store: 2 wraps each point record with its SHA-256 checksum."""
 
 
 @dataclass(frozen=True)
@@ -114,37 +116,152 @@ class Store:
     path: Path
 
     def open(self, grid: Grid) -> Store:
-        """Create the store or check that it holds the same grid."""
+        """Create the store or check that it holds the same grid, written by this store
+        format (the reason is given when it does not)."""
         self.path.mkdir(parents=True, exist_ok=True)
         meta = self.path / "sweep.json"
         description = grid.describe()
         if meta.exists():
-            old = json.loads(meta.read_text())
+            try:
+                old = json.loads(meta.read_text("utf-8"))
+            except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+                raise InputError("sweep store", str(meta), "a readable sweep.json (this one is "
+                                 "corrupt; use another directory)") from None
+            if not isinstance(old, dict) or old.get("version") != STORE_VERSION:
+                found = old.get("version") if isinstance(old, dict) else "?"
+                raise InputError("sweep store", str(self.path),
+                                 f"a store of format {STORE_VERSION} (this one has format "
+                                 f"{found}; use another directory)")
             if old != json.loads(_canonical(description)):
                 raise InputError(
                     "sweep store",
                     str(self.path),
-                    "holds a different sweep; use another directory or the same grid",
+                    "holds a different sweep (its axes or fixed values differ); use another "
+                    "directory or the same grid",
                 )
         else:
             _atomic_write(meta, _canonical(description))
         return self
 
+    @contextlib.contextmanager
+    def lock(self) -> Iterator[None]:
+        """Hold the store for one sweep: a second sweep into it is refused while a live
+        process holds the lock; a lock left by a dead process is taken over."""
+        path = self.path / "sweep.lock"
+        mine = json.dumps({"pid": os.getpid(), "host": socket.gethostname()})
+        for _ in range(2):
+            try:
+                fd = os.open(path, os.O_CREAT | os.O_EXCL | os.O_WRONLY)
+            except FileExistsError:
+                holder = _lock_holder(path)
+                if holder is not None:
+                    raise InputError("sweep store", str(self.path),
+                                     f"a store no other sweep is using (process {holder} holds "
+                                     f"{path})") from None
+                with contextlib.suppress(FileNotFoundError):
+                    path.unlink()
+                continue
+            with os.fdopen(fd, "w") as fh:
+                fh.write(mine)
+            break
+        try:
+            yield
+        finally:
+            with contextlib.suppress(FileNotFoundError):
+                path.unlink()
+
     def file(self, index: int, params: Mapping[str, Any]) -> Path:
         return self.path / f"{point_key(index, params)}.json"
 
+    def load(self, index: int, params: Mapping[str, Any]) -> dict[str, Any] | None:
+        """The point's record, or None if it is missing or corrupt (a corrupt file is
+        moved aside to ``*.corrupt`` and counted in ``corrupt``)."""
+        f = self.file(index, params)
+        if not f.exists():
+            return None
+        record = _read_record(f)
+        if record is None or record.get("index") != index or record.get("params") != json.loads(
+                _canonical(dict(params))):
+            self._set_aside(f)
+            return None
+        return record
+
     def done(self, index: int, params: Mapping[str, Any]) -> bool:
-        return self.file(index, params).exists()
+        return self.load(index, params) is not None
 
     def write(self, index: int, params: Mapping[str, Any], record: Mapping[str, Any]) -> None:
-        _atomic_write(self.file(index, params), json.dumps(record, default=_jsonable))
+        body = json.loads(json.dumps(record, default=_jsonable))
+        text = _canonical({"sha256": _digest(body), "record": body})
+        _atomic_write(self.file(index, params), text)
 
     def read_all(self) -> dict[int, dict[str, Any]]:
+        """Every valid record by index (corrupt files are set aside, see :meth:`load`)."""
         out = {}
         for f in sorted(self.path.glob("point-*.json")):
-            index = int(f.name.split("-")[1])
-            out[index] = json.loads(f.read_text())
+            record = _read_record(f)
+            if record is None:
+                self._set_aside(f)
+                continue
+            out[int(record["index"])] = record
         return out
+
+    @property
+    def corrupt(self) -> list[str]:
+        """Point files found corrupt so far (moved aside)."""
+        return sorted(p.name for p in self.path.glob("point-*.json.corrupt"))
+
+    def _set_aside(self, f: Path) -> None:
+        with contextlib.suppress(FileNotFoundError):
+            os.replace(f, f.with_name(f.name + ".corrupt"))
+
+
+def _non_finite(value: Any) -> bool:
+    """A numeric result holding NaN or an infinity (strings and None are not numbers)."""
+    if value is None or isinstance(value, str):
+        return False
+    try:
+        array = np.asarray(value)
+    except (TypeError, ValueError):
+        return False
+    return array.dtype.kind in "fc" and not bool(np.all(np.isfinite(array)))
+
+
+def _digest(body: Any) -> str:
+    return hashlib.sha256(_canonical(body).encode()).hexdigest()
+
+
+def _read_record(f: Path) -> dict[str, Any] | None:
+    """A point file's record if it parses and its checksum holds."""
+    try:
+        doc = json.loads(f.read_text("utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return None
+    if not isinstance(doc, dict) or not isinstance(doc.get("record"), dict):
+        return None
+    if doc.get("sha256") != _digest(doc["record"]):
+        return None
+    record = doc["record"]
+    if not isinstance(record.get("index"), int) or record.get("status") not in ("ok", "failed"):
+        return None
+    return record
+
+
+def _lock_holder(path: Path) -> int | None:
+    """The live process holding a lock file, or None if the lock is stale."""
+    try:
+        holder = json.loads(path.read_text("utf-8"))
+        pid, host = int(holder["pid"]), str(holder["host"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    if host != socket.gethostname():
+        return pid  # another machine: cannot tell, so assume it is alive
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return None
+    except PermissionError:
+        return pid
+    return pid
 
 
 def _jsonable(value: Any) -> Any:
@@ -175,6 +292,9 @@ def run_point(analysis: Analysis, index: int, params: dict[str, Any]) -> dict[st
     try:
         results = dict(analysis(params))
         status, error = "ok", None
+        bad = [k for k, v in results.items() if _non_finite(v)]
+        if bad:
+            status, error = "failed", f"non-finite results: {', '.join(sorted(bad))}"
     except Exception as exc:  # a failed point is recorded, the sweep goes on
         results, status = {}, "failed"
         error = f"{type(exc).__name__}: {exc}\n{traceback.format_exc(limit=3)}"
@@ -197,6 +317,8 @@ class SweepReport:
     computed: int
     failed: int
     seconds: float
+    corrupt: int = 0
+    """Point files found corrupt (truncated, garbage, a wrong checksum) and recomputed."""
 
 
 def run_sweep(
@@ -220,7 +342,13 @@ def run_sweep(
         Called as ``progress(done, total)`` after each finished point.
     """
     store.open(grid)
+    with store.lock():
+        return _run_locked(analysis, grid, store, client, progress)
+
+
+def _run_locked(analysis, grid, store, client, progress) -> SweepReport:
     start = time.perf_counter()
+    corrupt_before = len(store.corrupt)
     points = list(grid.points())
     todo = [(i, p) for i, p in points if not store.done(i, p)]
     skipped = len(points) - len(todo)
@@ -258,7 +386,8 @@ def run_sweep(
             done += 1
             if progress:
                 progress(done, len(points))
-    return SweepReport(len(points), skipped, len(todo), failed, time.perf_counter() - start)
+    return SweepReport(len(points), skipped, len(todo), failed, time.perf_counter() - start,
+                       len(store.corrupt) - corrupt_before)
 
 
 def collect(grid: Grid, store: Store) -> xr.Dataset:

@@ -1,0 +1,4 @@
+# args: modes
+# field: blade.file.path
+preset: model_rotor
+blade: {file: {format: bmodes, path: none.bmi}}

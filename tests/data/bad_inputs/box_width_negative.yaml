@@ -1,0 +1,4 @@
+# args: section
+# field: width
+preset: model_rotor
+section: {width: "-1 in"}

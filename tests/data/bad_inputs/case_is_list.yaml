@@ -1,0 +1,4 @@
+# args: modes
+# field: 
+- preset
+- model_rotor

@@ -1,0 +1,4 @@
+# args: modes
+# field: rotor.chord
+preset: model_rotor
+rotor: {chord: "60 in"}

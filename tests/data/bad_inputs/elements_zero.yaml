@@ -1,0 +1,3 @@
+# args: modes --elements 0
+# field: --elements
+preset: model_rotor

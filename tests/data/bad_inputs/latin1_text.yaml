@@ -1,0 +1,3 @@
+# args: modes
+# field: case file
+name: café

@@ -1,0 +1,4 @@
+# args: section
+# field: material
+preset: model_rotor
+section: {material: unobtainium}

@@ -1,0 +1,3 @@
+# args: modes --modes -3
+# field: --modes
+preset: model_rotor

@@ -1,0 +1,3 @@
+# args: stability --mu 3
+# field: --mu
+preset: model_rotor

@@ -1,0 +1,3 @@
+# args: stability --mu fast
+# field: --mu
+preset: model_rotor

@@ -1,0 +1,3 @@
+# args: stability --mu 0 --plot /proc/fan.png
+# field: --plot
+preset: model_rotor

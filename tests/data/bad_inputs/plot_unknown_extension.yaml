@@ -1,0 +1,3 @@
+# args: fanplot --rpm 0:600:300 --plot fan.xyz
+# field: --plot
+preset: model_rotor

@@ -1,0 +1,4 @@
+# args: modes
+# field: rotor.precone
+preset: model_rotor
+rotor: {precone: "80 deg"}

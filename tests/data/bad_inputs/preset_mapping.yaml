@@ -1,0 +1,3 @@
+# args: modes
+# field: preset
+preset: {name: model_rotor}

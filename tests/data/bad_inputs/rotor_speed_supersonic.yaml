@@ -1,0 +1,4 @@
+# args: modes
+# field: rotor.rotor_speed
+preset: model_rotor
+rotor: {rotor_speed: "20000 rpm"}

@@ -1,0 +1,3 @@
+# args: section --station 9
+# field: --station
+preset: model_rotor

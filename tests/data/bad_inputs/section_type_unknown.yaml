@@ -1,0 +1,4 @@
+# args: section
+# field: section.type
+preset: model_rotor
+section: {type: ellipse}

@@ -1,0 +1,3 @@
+# args: modes --shear maybe
+# field: --shear
+preset: model_rotor

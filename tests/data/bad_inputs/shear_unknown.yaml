@@ -1,0 +1,4 @@
+# args: modes
+# field: shear
+preset: model_rotor
+shear: sometimes

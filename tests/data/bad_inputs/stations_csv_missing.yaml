@@ -1,0 +1,4 @@
+# args: modes
+# field: blade.stations
+preset: model_rotor
+blade: {stations: missing.csv}

@@ -1,0 +1,4 @@
+# args: modes
+# field: rotr
+preset: model_rotor
+rotr: {}

@@ -1,0 +1,4 @@
+# args: modes
+# field: YAML
+rotor:
+	radius: "1 m"
