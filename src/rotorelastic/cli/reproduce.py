@@ -62,16 +62,26 @@ def _run_stability(out: Path, full: bool, workers: int) -> dict:
     stores = {name: Store(out / "sweeps" / name) for name in grids}
     todo = [n for n, g in grids.items()
             if any(not stores[n].done(i, p) for i, p in g.points())]
-    if todo and workers > 0:
-        from dask.distributed import Client, LocalCluster
+    from rich.console import Console
+    from rich.progress import Progress
 
-        with (LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None) as cluster, Client(cluster) as client):
+    with Progress(console=Console(stderr=True), transient=True) as bar:
+        tasks = {n: bar.add_task(f"stability sweep {n}", total=None) for n in todo}
+
+        def progress_of(n: str):
+            return lambda done, total: bar.update(tasks[n], completed=done, total=total)
+
+        if todo and workers > 0:
+            from dask.distributed import Client, LocalCluster
+
+            with (LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None) as cluster, Client(cluster) as client):
+                for n in todo:
+                    run_sweep(stability_point, grids[n], stores[n], client=client,
+                              progress=progress_of(n))
+        else:
             for n in todo:
-                run_sweep(stability_point, grids[n], stores[n], client=client)
-    else:
-        for n in todo:
-            run_sweep(stability_point, grids[n], stores[n])
+                run_sweep(stability_point, grids[n], stores[n], progress=progress_of(n))
     data = {}
     for n, g in grids.items():
         data[n] = collect(g, stores[n])

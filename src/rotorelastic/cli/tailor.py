@@ -53,8 +53,17 @@ def tailor(
     cfg = load_case(case)
     if cfg.vehicle is None:
         raise InputError("vehicle", "(missing)", "the propulsive trim needs the case's vehicle")
-    res = run(cfg, [float(m) for m in mus], how, torsion_min, x0, max_evaluations,
-              reference=reference or None)
+    from rich.console import Console
+    from rich.progress import Progress
+
+    with Progress(console=Console(stderr=True), transient=True) as bar:
+        task = bar.add_task("tailoring: designs", total=max_evaluations)
+
+        def progress(done: int, total: int) -> None:
+            bar.update(task, completed=done, total=total)
+
+        res = run(cfg, [float(m) for m in mus], how, torsion_min, x0, max_evaluations,
+                  reference=reference or None, progress=progress)
     best = res.optimum
     walls = wall_layups(best.side_deg, best.top_bottom_deg, how)
     doc = {

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import enum
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -176,8 +176,12 @@ def tailor(
     step_deg: float = 15.0,
     ct_sigma: float | None = None,
     reference: str | None = "antisymmetric_a",
+    progress: Callable[[int, int], None] | None = None,
 ) -> TailorResult:
     """Maximize the minimum lag damping over ``advance_ratios`` by the two ply angles.
+
+    ``progress(done, total)`` is called after each evaluated design (total: the most
+    evaluations, plus one for the reference layup).
 
     Parameters
     ----------
@@ -217,6 +221,8 @@ def tailor(
             cache[key] = evaluate(case, key[0], key[1], mus, pattern, ct_sigma,
                                   torsion_min=torsion_min)
             history.append(cache[key])
+            if progress is not None:
+                progress(len(history), max_evaluations + (reference is not None))
         return cache[key]
 
     def objective(x):
@@ -236,6 +242,9 @@ def tailor(
         w = preset_layups()[reference]
         ref = evaluate(case, math.nan, math.nan, mus, pattern, ct_sigma,
                        walls=WallsSpec(top=w.top, bottom=w.bottom, left=w.left, right=w.right))
+        if progress is not None:
+            total = max_evaluations + 1
+            progress(total, total)
     return TailorResult(pattern, mus, float(torsion_min), best, tuple(history),
                         reference or "", ref, bool(res.success), str(res.message))
 
