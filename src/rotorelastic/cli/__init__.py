@@ -28,9 +28,19 @@ app.add_typer(aero_app, name="aero")
 _DEBUG = {"on": False}
 
 
+def _version(value: bool) -> None:
+    if value:
+        from rotorelastic import __version__
+
+        typer.echo(f"rotorelastic {__version__}")
+        raise typer.Exit()
+
+
 @app.callback()
 def _root(
     debug: bool = typer.Option(False, "--debug", help="Show Python tracebacks of failures"),
+    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
+                                 help="Print the version and exit"),
 ) -> None:
     """Aeroelastic analysis of composite hingeless helicopter rotors."""
     _DEBUG["on"] = debug

@@ -1,0 +1,44 @@
+"""Command-line conventions: --version, python -m rotorelastic, the exit codes, no
+traceback without --debug, progress on stderr only."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+import rotorelastic
+from rotorelastic.cli import main
+
+
+def test_version(capsys):
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out.strip() == f"rotorelastic {rotorelastic.__version__}"
+
+
+def test_python_dash_m_runs_the_command():
+    out = subprocess.run([sys.executable, "-m", "rotorelastic", "--version"],
+                         capture_output=True, text=True, check=True)
+    assert out.stdout.startswith("rotorelastic ")
+
+
+def test_an_internal_error_is_one_line_exit_1_and_a_traceback_with_debug(monkeypatch, capsys):
+    import rotorelastic.cli.modes as modes_cli
+
+    def boom(*args, **kwargs):
+        raise RuntimeError("something inside broke")
+
+    monkeypatch.setattr(modes_cli, "load_case", boom)
+    assert main(["modes", "x.yaml"]) == 1
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "RuntimeError: something inside broke" in err
+    assert "--debug" in err
+    with pytest.raises(RuntimeError):
+        main(["--debug", "modes", "x.yaml"])
+
+
+def test_an_unwritable_output_is_refused_before_the_work(capsys, tmp_path):
+    assert main(["fanplot", "examples/baseline.yaml", "--rpm", "0:600:300",
+                 "--plot", str(tmp_path / "missing" / "fan.png")]) == 2
+    assert "--plot" in capsys.readouterr().err
