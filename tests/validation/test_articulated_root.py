@@ -22,8 +22,7 @@ import math
 
 import numpy as np
 import pytest
-from scipy.optimize import brentq
-from test_nonuniform_rotating_beams import _transfer, section
+from test_nonuniform_rotating_beams import _transfer, roots_near, section
 
 from rotorelastic.beam import Blade, RootHinge
 from rotorelastic.modes import ModeKind, rotating_modes
@@ -39,15 +38,7 @@ def _exact_hinged(lam: float, guesses):
         cols = t[:, [1, 3]]
         return float(np.linalg.det(cols[2:]))
 
-    roots = []
-    for g in guesses:
-        grid = np.linspace(0.997 * g, 1.003 * g, 4)
-        vals = [det(o) for o in grid]
-        for lo, hi, fa, fb in zip(grid[:-1], grid[1:], vals[:-1], vals[1:], strict=True):
-            if fa * fb < 0:
-                roots.append(brentq(det, lo, hi, xtol=1e-13))
-                break
-    return roots
+    return roots_near(det, guesses)
 
 
 @pytest.mark.parametrize("lam", [3.0, 7.0, 12.0])

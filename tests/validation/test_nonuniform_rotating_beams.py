@@ -87,9 +87,14 @@ def exact_flap(ei, m, tension, tip_mass, guesses, steps=400):
         tip = np.array([cols[2], cols[3] + tip_mass * omega**2 * cols[0]])
         return float(np.linalg.det(tip))
 
+    return roots_near(det, guesses)
+
+
+def roots_near(det, guesses):
+    """Sign changes of ``det`` within +-0.3 % of each guess, refined by Brent's method
+    (the finite-element guesses are within 1e-4 of the roots)."""
     roots = []
     for g in guesses:
-        # the finite-element guesses are within 1e-4; bracket +-0.3 %
         grid = np.linspace(0.997 * g, 1.003 * g, 4)
         vals = [det(o) for o in grid]
         for lo, hi, fa, fb in zip(grid[:-1], grid[1:], vals[:-1], vals[1:], strict=True):
