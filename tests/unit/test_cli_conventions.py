@@ -42,3 +42,35 @@ def test_an_unwritable_output_is_refused_before_the_work(capsys, tmp_path):
     assert main(["fanplot", "examples/baseline.yaml", "--rpm", "0:600:300",
                  "--plot", str(tmp_path / "missing" / "fan.png")]) == 2
     assert "--plot" in capsys.readouterr().err
+
+
+def test_a_non_finite_result_is_a_failure_naming_the_place(monkeypatch, capsys):
+    import rotorelastic.cli.modes as modes_cli
+
+    real = modes_cli.modes_document
+
+    def with_nan(result):
+        doc = real(result)
+        doc["modes"][1]["frequency_hz"] = float("nan")
+        return doc
+
+    monkeypatch.setattr(modes_cli, "modes_document", with_nan)
+    assert main(["modes", "examples/baseline.yaml", "--json"]) == 3
+    captured = capsys.readouterr()
+    assert "modes[1].frequency_hz" in captured.err and captured.out == ""
+
+
+def test_plots_are_written_atomically(tmp_path):
+    from rotorelastic.cli._options import write_atomically
+
+    def fails_half_way(tmp):
+        tmp.write_text("half")
+        raise RuntimeError("the writer failed")
+
+    target = tmp_path / "fig.png"
+    target.write_text("old")
+    with pytest.raises(RuntimeError):
+        write_atomically(target, fails_half_way)
+    assert target.read_text() == "old" and len(list(tmp_path.iterdir())) == 1
+    write_atomically(target, lambda tmp: tmp.write_text("new"))
+    assert target.read_text() == "new" and len(list(tmp_path.iterdir())) == 1

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import tempfile
@@ -86,3 +87,44 @@ def _existing_parent(p: Path) -> Path:
                 raise InputError("output", str(p), f"a path under a folder ({parent} is a file)")
             return parent
     return Path("/")
+
+
+def write_atomically(path: Path, writer) -> Path:
+    """Call ``writer(tmp)`` on a temporary file beside ``path`` (same suffix, so that the
+    format is inferred the same way) and rename it into place: a reader never sees a
+    half-written plot or dataset, and a failure leaves the old file as it was."""
+    p = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=p.parent if str(p.parent) else ".", prefix=".tmp-",
+                               suffix=p.suffix)
+    os.close(fd)
+    try:
+        writer(Path(tmp))
+        os.replace(tmp, p)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+    return p
+
+
+def check_finite(doc, what: str) -> None:
+    """Refuse a result holding NaN or an infinity: a SolutionError (exit 3) naming every
+    place, never a number in the output."""
+    from rotorelastic.errors import SolutionError
+
+    bad: list[str] = []
+
+    def walk(node, where: str) -> None:
+        if isinstance(node, dict):
+            for k, v in node.items():
+                walk(v, f"{where}.{k}" if where else str(k))
+        elif isinstance(node, (list, tuple)):
+            for i, v in enumerate(node):
+                walk(v, f"{where}[{i}]")
+        elif isinstance(node, float) and not math.isfinite(node):
+            bad.append(where)
+
+    walk(doc, "")
+    if bad:
+        shown = ", ".join(bad[:8]) + (f" and {len(bad) - 8} more" if len(bad) > 8 else "")
+        raise SolutionError(f"{what}: non-finite values at {shown}")

@@ -20,7 +20,7 @@ import typer
 from rotorelastic.aero import attached_flow_state_space, time_constant_factors
 from rotorelastic.aero.indicial import IndicialSet
 from rotorelastic.aero.theodorsen import theodorsen_function
-from rotorelastic.cli._options import output_path
+from rotorelastic.cli._options import output_path, write_atomically
 from rotorelastic.errors import InputError
 from rotorelastic.inflow import Drees
 
@@ -90,7 +90,7 @@ def theodorsen(
     if plot is not None:
         from rotorelastic.plots.aero import frequency_response_figure
 
-        frequency_response_figure(k, exact, models, plot)
+        write_atomically(plot, lambda tmp: frequency_response_figure(k, exact, models, tmp))
         doc["plot"] = str(plot)
     if json_out:
         typer.echo(json.dumps(doc, indent=2))
@@ -161,17 +161,13 @@ def indicial(
     if plot is not None:
         from rotorelastic.plots.aero import step_response_figure
 
-        step_response_figure(
-            s,
-            {
-                "C_N, step in α": ya[:, 0],
-                "C_M, step in α": ya[:, 1],
-                "C_N, step in q": yq[:, 0],
-                "C_M, step in q": yq[:, 1],
-            },
-            mach,
-            plot,
-        )
+        curves = {
+            "C_N, step in α": ya[:, 0],
+            "C_M, step in α": ya[:, 1],
+            "C_N, step in q": yq[:, 0],
+            "C_M, step in q": yq[:, 1],
+        }
+        write_atomically(plot, lambda tmp: step_response_figure(s, curves, mach, tmp))
         doc["plot"] = str(plot)
     if json_out:
         typer.echo(json.dumps(doc, indent=2))

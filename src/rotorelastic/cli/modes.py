@@ -13,7 +13,13 @@ from rich.console import Console
 from rich.table import Table
 
 from rotorelastic.cli import app
-from rotorelastic.cli._options import PLOT_SUFFIXES, output_path, parse_range
+from rotorelastic.cli._options import (
+    PLOT_SUFFIXES,
+    check_finite,
+    output_path,
+    parse_range,
+    write_atomically,
+)
 from rotorelastic.config import build_blade, build_section, from_unit, load_case, to_unit
 from rotorelastic.errors import InputError
 from rotorelastic.modes import Modes, fan_plot, rotating_modes
@@ -100,6 +106,7 @@ def modes(
         blade, n_modes=n_modes, rotor_speed=speed, coriolis=coriolis, stretch=not no_stretch
     )
     doc = modes_document(result)
+    check_finite(doc, "modes")
     if json_out:
         typer.echo(json.dumps(doc, indent=2))
         return
@@ -181,10 +188,11 @@ def fanplot(
         "frequency_hz": np.asarray(fan.frequency_hz).tolist(),
         "labels": [[k.value for k in row] for row in fan.kinds],
     }
+    check_finite(doc, "fan plot")
     if plot is not None:
         from rotorelastic.plots.modes import fan_diagram
 
-        fan_diagram(fan, plot)
+        write_atomically(plot, lambda tmp: fan_diagram(fan, tmp))
     if json_out:
         typer.echo(json.dumps(doc, indent=2))
     elif plot is None:

@@ -12,7 +12,7 @@ from rich.console import Console
 from rich.table import Table
 
 from rotorelastic.cli import app
-from rotorelastic.cli._options import PLOT_SUFFIXES, output_path
+from rotorelastic.cli._options import PLOT_SUFFIXES, output_path, write_atomically
 from rotorelastic.config import build_box, build_section, load_case, preset_layups
 from rotorelastic.config.build import SectionModel, station_sections
 from rotorelastic.config.schema import BoxSectionSpec
@@ -223,4 +223,4 @@ def _plot_shear_factors(cfg, layups: list[str] | None, path: Path) -> None:
         walls = {w: getattr(known[name], w) for w in ("top", "bottom", "left", "right")}
         props = box_section_properties(build_box(cfg, spec, walls))
         factors[name] = props.shear_correction
-    shear_factor_bars(factors, path)
+    write_atomically(path, lambda tmp: shear_factor_bars(factors, tmp))

@@ -13,7 +13,13 @@ from rich.console import Console
 from rich.table import Table
 
 from rotorelastic.cli import app
-from rotorelastic.cli._options import PLOT_SUFFIXES, output_path, parse_range
+from rotorelastic.cli._options import (
+    PLOT_SUFFIXES,
+    check_finite,
+    output_path,
+    parse_range,
+    write_atomically,
+)
 from rotorelastic.config import load_case
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
@@ -176,6 +182,7 @@ def stability(
             trim_note = " (the default with unsteady aerodynamics)"
     rows = stability_rows(cfg, mus, cts, aero, shear_model, how, trim_kind,
                           progress=not json_out)
+    check_finite(rows, "stability")
     if plot is not None:
         from rotorelastic.plots.stability import damping_plot
 
@@ -184,7 +191,8 @@ def stability(
             sel = [r for r in rows if r["ct_sigma"] == float(c)]
             series[f"C_T/sigma = {c:g}"] = ([r["mu"] for r in sel],
                                             [r["lag_damping_per_rev"] for r in sel])
-        damping_plot(series, plot, title=f"{cfg.name or case.stem}: {how.value}, {aero}")
+        title = f"{cfg.name or case.stem}: {how.value}, {aero}"
+        write_atomically(plot, lambda tmp: damping_plot(series, tmp, title=title))
     if json_out:
         doc = {"method": how.value, "aero": aero, "trim": trim_kind, "rows": rows}
         typer.echo(json.dumps(doc, indent=2))

@@ -11,7 +11,7 @@ import numpy as np
 import typer
 
 from rotorelastic.cli import app
-from rotorelastic.cli._options import PLOT_SUFFIXES, output_path
+from rotorelastic.cli._options import PLOT_SUFFIXES, check_finite, output_path, write_atomically
 from rotorelastic.config import build_rotor_model, load_case
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
@@ -88,12 +88,13 @@ def trim_command(
     solution = trim(rotor, mu, target, settings)
     ds = trim_dataset(solution)
     if save is not None:
-        ds.to_netcdf(save)
+        write_atomically(save, ds.to_netcdf)
     if plot is not None:
         from rotorelastic.plots.response import tip_deflections
 
-        tip_deflections(ds, plot)
+        write_atomically(plot, lambda tmp: tip_deflections(ds, tmp))
     doc = trim_document(ds)
+    check_finite(doc, "trim")
     if json_out:
         typer.echo(json.dumps(doc, indent=2))
         return
