@@ -12,6 +12,16 @@ import rotorelastic
 from rotorelastic.cli import main
 
 
+def test_start_up_imports_no_physics():
+    """The command's start-up (its help) loads no solver: imports happen on demand."""
+    code = ("import sys; from rotorelastic.cli import main; main(['--help']); "
+            "print(sorted(m for m in sys.modules if m.startswith('rotorelastic.') and "
+            "not m.startswith(('rotorelastic.cli', 'rotorelastic.errors'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip().splitlines()[-1] == "[]"
+
+
 def test_version(capsys):
     assert main(["--version"]) == 0
     assert capsys.readouterr().out.strip() == f"rotorelastic {rotorelastic.__version__}"
@@ -24,12 +34,12 @@ def test_python_dash_m_runs_the_command():
 
 
 def test_an_internal_error_is_one_line_exit_1_and_a_traceback_with_debug(monkeypatch, capsys):
-    import rotorelastic.cli.modes as modes_cli
+    import rotorelastic.config
 
     def boom(*args, **kwargs):
         raise RuntimeError("something inside broke")
 
-    monkeypatch.setattr(modes_cli, "load_case", boom)
+    monkeypatch.setattr(rotorelastic.config, "load_case", boom)
     assert main(["modes", "x.yaml"]) == 1
     err = capsys.readouterr().err
     assert "Traceback" not in err and "RuntimeError: something inside broke" in err

@@ -12,7 +12,7 @@ import sys
 import typer
 
 from rotorelastic.cli.aero import aero_app
-from rotorelastic.errors import InputError, SolutionError
+from rotorelastic.errors import SOURCE, InputError, SolutionError
 
 app = typer.Typer(
     name="rotorelastic",
@@ -67,14 +67,12 @@ def main(argv: list[str] | None = None) -> int:
     Exit codes: 0 done, 2 bad input (or an output path that cannot be written), 3 no
     convergence, 1 an internal error (its traceback with ``--debug``), 130 interrupted.
     """
-    from rotorelastic.config.loader import LOADED_CASE
-
     _DEBUG["on"] = "--debug" in (sys.argv[1:] if argv is None else argv)
-    LOADED_CASE["path"] = None
+    SOURCE["case"] = None
     try:
         app(args=argv, standalone_mode=False)
     except InputError as exc:
-        case = LOADED_CASE["path"]
+        case = SOURCE["case"]
         where = "" if case is None or exc.field.startswith("-") or case in str(exc) else (
             f"{case}: ")
         print(f"error: {where}{_message(exc)}", file=sys.stderr)

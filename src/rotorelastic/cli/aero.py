@@ -12,17 +12,16 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import numpy as np
 import typer
 
-from rotorelastic.aero import attached_flow_state_space, time_constant_factors
-from rotorelastic.aero.indicial import IndicialSet
-from rotorelastic.aero.theodorsen import theodorsen_function
 from rotorelastic.cli._options import output_path, write_atomically
 from rotorelastic.errors import InputError
-from rotorelastic.inflow import Drees
+
+if TYPE_CHECKING:
+    from rotorelastic.aero.indicial import IndicialSet
 
 aero_app = typer.Typer(
     name="aero",
@@ -32,14 +31,14 @@ aero_app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-_SETS = {s.value: s for s in IndicialSet}
-
-
 def _constant_set(name: str) -> IndicialSet:
+    from rotorelastic.aero.indicial import IndicialSet
+
+    sets = {s.value: s for s in IndicialSet}
     key = name.replace("-", "_").lower()
-    if key not in _SETS:
-        raise InputError("--constants", name, f"one of {', '.join(sorted(_SETS))}")
-    return _SETS[key]
+    if key not in sets:
+        raise InputError("--constants", name, f"one of {', '.join(sorted(sets))}")
+    return sets[key]
 
 
 def _png(path: Path | None) -> Path | None:
@@ -59,6 +58,8 @@ def theodorsen(
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
 ) -> None:
     """Lift deficiency of the state-space indicial model vs Theodorsen's C(k)."""
+    from rotorelastic.aero import attached_flow_state_space
+    from rotorelastic.aero.theodorsen import theodorsen_function
     if not (0.0 < k_min < k_max) or not math.isfinite(k_max):
         raise InputError("--k-min/--k-max", (k_min, k_max), "0 < k_min < k_max")
     if not 2 <= points <= 10000:
@@ -115,6 +116,7 @@ def indicial(
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
 ) -> None:
     """Leishman–Beddoes indicial (unit step) responses in alpha and pitch rate q."""
+    from rotorelastic.aero import attached_flow_state_space, time_constant_factors
     if not (0.0 < mach < 1.0):
         raise InputError("--mach", mach, "a Mach number between 0 and 1 (exclusive)")
     if not (semichords > 0.0 and math.isfinite(semichords)):
@@ -195,6 +197,7 @@ def inflow(
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
 ) -> None:
     """Glauert momentum inflow and the Drees linear distribution."""
+    from rotorelastic.inflow import Drees
     if not -80.0 < shaft_tilt_deg < 80.0:
         raise InputError("--shaft-tilt-deg", shaft_tilt_deg, "a shaft tilt between -80 and 80 deg")
     d = Drees().distribution(thrust_coefficient, advance_ratio, math.radians(shaft_tilt_deg))

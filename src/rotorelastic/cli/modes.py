@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import numpy as np
 import typer
@@ -20,14 +20,15 @@ from rotorelastic.cli._options import (
     parse_range,
     write_atomically,
 )
-from rotorelastic.config import build_blade, build_section, from_unit, load_case, to_unit
 from rotorelastic.errors import InputError
-from rotorelastic.modes import Modes, fan_plot, rotating_modes
-from rotorelastic.modes.vibration import KINDS as _KINDS
-from rotorelastic.section import ShearModel
+
+if TYPE_CHECKING:
+    from rotorelastic.modes import Modes
+    from rotorelastic.section import ShearModel
 
 
 def _shear(value: str | None) -> ShearModel | None:
+    from rotorelastic.section import ShearModel
     if value is None:
         return None
     try:
@@ -51,6 +52,8 @@ def _structural_ratio(modes: Modes, i: int) -> float | None:
 
 def modes_document(modes: Modes) -> dict[str, Any]:
     """JSON document of a modal analysis (docs/cli.md)."""
+    from rotorelastic.config import to_unit
+    from rotorelastic.modes.vibration import KINDS as _KINDS
     rotor_speed = float(modes.rotor_speed)
     tip = modes.steady.tip()
     return {
@@ -96,6 +99,8 @@ def modes(
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
 ) -> None:
     """Rotating natural frequencies, labels and participation of the blade."""
+    from rotorelastic.config import build_blade, from_unit, load_case
+    from rotorelastic.modes import rotating_modes
     _positive("--rpm", rpm)
     _positive("--modes", n_modes)
     _positive("--elements", elements)
@@ -168,6 +173,8 @@ def fanplot(
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
 ) -> None:
     """Frequencies against rotor speed (fan, or Campbell, diagram)."""
+    from rotorelastic.config import build_blade, from_unit, load_case, to_unit
+    from rotorelastic.modes import fan_plot
     speeds = _rpm_range(rpm)
     output_path("--plot", plot, PLOT_SUFFIXES)
     _positive("--modes", n_modes)
@@ -218,6 +225,8 @@ def design_section(
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
 ) -> None:
     """Box width, height and nonstructural inertia that give target frequencies."""
+    from rotorelastic.config import build_blade, build_section, from_unit, load_case
+    from rotorelastic.section import ShearModel
     from rotorelastic.study.design import design_box
 
     cfg = load_case(case)

@@ -11,7 +11,6 @@ import typer
 
 from rotorelastic.cli import app
 from rotorelastic.cli._options import output_path
-from rotorelastic.config import from_unit, load_case_data, to_unit
 
 
 def _table(headers: list[str], rows: list[list[str]]) -> str:
@@ -22,6 +21,7 @@ def _table(headers: list[str], rows: list[list[str]]) -> str:
 
 
 def _table1() -> str:
+    from rotorelastic.config import from_unit, load_case_data, to_unit
     case = load_case_data({"preset": "model_rotor"})
     r, v = case.rotor, case.vehicle
     inch = from_unit(1.0, "in", "m")

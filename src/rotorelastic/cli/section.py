@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import numpy as np
 import typer
@@ -13,12 +13,10 @@ from rich.table import Table
 
 from rotorelastic.cli import app
 from rotorelastic.cli._options import PLOT_SUFFIXES, output_path, write_atomically
-from rotorelastic.config import build_box, build_section, load_case, preset_layups
-from rotorelastic.config.build import SectionModel, station_sections
-from rotorelastic.config.schema import BoxSectionSpec
 from rotorelastic.errors import InputError
-from rotorelastic.frames import CLASSICAL_INDICES, GENERALIZED_STRAINS
-from rotorelastic.section import ShearModel, box_section_properties, parse_layup
+
+if TYPE_CHECKING:
+    from rotorelastic.config.build import SectionModel
 
 _UNITS = {
     "stiffness": "SI: rows/columns (extension, shears) in N, torsion and bending in N m^2, "
@@ -39,6 +37,8 @@ def _clean(k: np.ndarray) -> list[list[float]]:
 
 def section_document(name: str, model: SectionModel) -> dict[str, Any]:
     """The JSON document of a section analysis (fields listed in docs/cli.md)."""
+    from rotorelastic.frames import CLASSICAL_INDICES, GENERALIZED_STRAINS
+    from rotorelastic.section import parse_layup
     p = model.properties
     mass = p.mass
     doc: dict[str, Any] = {
@@ -145,6 +145,9 @@ def section(
     A spanwise blade lists every station (stiffnesses, couplings, shear factors, mass);
     ``--station N`` gives one station in full.
     """
+    from rotorelastic.config import build_section, load_case
+    from rotorelastic.config.build import station_sections
+    from rotorelastic.section import ShearModel
     output_path("--plot", plot, PLOT_SUFFIXES)
     cfg = load_case(case)
     model_shear = None
@@ -209,7 +212,10 @@ def _print_stations(name: str, docs: list[dict[str, Any]], console: Console) -> 
 
 
 def _plot_shear_factors(cfg, layups: list[str] | None, path: Path) -> None:
+    from rotorelastic.config import build_box, preset_layups
+    from rotorelastic.config.schema import BoxSectionSpec
     from rotorelastic.plots.section import shear_factor_bars
+    from rotorelastic.section import box_section_properties
 
     spec = cfg.section
     if not isinstance(spec, BoxSectionSpec):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import contextlib
 import json
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import numpy as np
 import typer
@@ -20,15 +20,11 @@ from rotorelastic.cli._options import (
     parse_range,
     write_atomically,
 )
-from rotorelastic.config import load_case
-from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
-from rotorelastic.section import ShearModel
-from rotorelastic.stability.analysis import StabilityMethod
-from rotorelastic.stability.equilibrium import analyse, moment_trim
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option
-from rotorelastic.study.analyses import stability_rotor
+
+if TYPE_CHECKING:
+    from rotorelastic.section import ShearModel
+    from rotorelastic.stability.analysis import StabilityMethod
 
 AERO_CHOICES = ("quasi-steady", "unsteady")
 
@@ -73,6 +69,9 @@ def _progress(show: bool, total: int):
 
 
 def _stability_rows(cfg, mu, ct_sigma, aero, shear, method, trim_kind, tick):
+    from rotorelastic.stability.equilibrium import analyse, moment_trim
+    from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option
+    from rotorelastic.study.analyses import stability_rotor
     if aero not in AERO_CHOICES:
         raise InputError("--aero", aero, "must be quasi-steady or unsteady")
     if trim_kind not in ("propulsive", "wind-tunnel"):
@@ -130,6 +129,9 @@ def _row(mu, ct_sigma, res, shaft_tilt: float, controls) -> dict[str, Any]:
 
 def _propulsive_rows(cfg, mu, ct_sigma, shear, method, tick) -> list[dict[str, Any]]:
     """Rows about the propulsive trim of the case's helicopter (the seed's coupled trim)."""
+    from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.stability.trimmed import trimmed_stability
+    from rotorelastic.study.analyses import stability_rotor
     if cfg.vehicle is None:
         raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
     rotor = stability_rotor(cfg, shear)
@@ -164,6 +166,9 @@ def stability(
         "wind-tunnel (moment trim; the default with unsteady aero)")] = None,
 ) -> None:
     """Aeroelastic stability (lag damping) of the trimmed rotor over advance ratio."""
+    from rotorelastic.config import load_case
+    from rotorelastic.section import ShearModel
+    from rotorelastic.stability.analysis import StabilityMethod
     mus = _range("--mu", mu)
     output_path("--plot", plot, PLOT_SUFFIXES)
     cfg = load_case(case)

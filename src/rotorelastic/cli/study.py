@@ -13,10 +13,7 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, Ti
 
 from rotorelastic.cli import app
 from rotorelastic.cli._options import output_path
-from rotorelastic.config import load_sweep
 from rotorelastic.errors import InputError
-from rotorelastic.study.analyses import PointAnalysis, check_point
-from rotorelastic.study.sweep import Grid, Store, collect, run_sweep
 
 
 @app.command()
@@ -35,6 +32,9 @@ def sweep(
     json_out: Annotated[bool, typer.Option("--json", help="Print the report as JSON")] = False,
 ) -> None:
     """Run an analysis over a grid; finished points are kept, reruns resume."""
+    from rotorelastic.config import load_sweep
+    from rotorelastic.study.analyses import PointAnalysis, check_point
+    from rotorelastic.study.sweep import Grid, Store, collect, run_sweep
     output_path("--out", out, directory=True)
     cfg = load_sweep(spec)
     grid = Grid(cfg.axes, cfg.fixed)

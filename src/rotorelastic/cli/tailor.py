@@ -11,7 +11,6 @@ import typer
 
 from rotorelastic.cli import app
 from rotorelastic.cli.stability import _enum, _range
-from rotorelastic.config import load_case
 from rotorelastic.errors import InputError
 
 
@@ -39,6 +38,7 @@ def tailor(
 ) -> None:
     """Outer-ply angles of the side and top/bottom walls that maximize the least lag damping
     over the advance ratios (propulsive trim), with torsion frequency >= --torsion-min."""
+    from rotorelastic.config import load_case
     from rotorelastic.study.tailor import WallPattern, wall_layups
     from rotorelastic.study.tailor import tailor as run
 
@@ -55,6 +55,12 @@ def tailor(
         raise InputError("vehicle", "(missing)", "the propulsive trim needs the case's vehicle")
     from rich.console import Console
     from rich.progress import Progress
+
+    from rotorelastic.config import preset_layups
+
+    if reference and reference not in preset_layups():
+        raise InputError("--reference", reference,
+                         f"a preset layup: {', '.join(preset_layups())}")
 
     with Progress(console=Console(stderr=True), transient=True) as bar:
         task = bar.add_task("tailoring: designs", total=max_evaluations)

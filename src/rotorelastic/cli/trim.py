@@ -12,11 +12,7 @@ import typer
 
 from rotorelastic.cli import app
 from rotorelastic.cli._options import PLOT_SUFFIXES, check_finite, output_path, write_atomically
-from rotorelastic.config import build_rotor_model, load_case
-from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
-from rotorelastic.response.timefe import TimeMesh
-from rotorelastic.trim import PropulsiveTrim, TrimSettings, WindTunnelTrim, trim, trim_dataset
 
 
 def trim_document(ds) -> dict[str, Any]:
@@ -70,6 +66,10 @@ def trim_command(
     save: Annotated[Path | None, typer.Option(help="Save the results (netCDF)")] = None,
 ) -> None:
     """Coupled trim and periodic blade response at one advance ratio."""
+    from rotorelastic.config import build_rotor_model, load_case
+    from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.response.timefe import TimeMesh
+    from rotorelastic.trim import PropulsiveTrim, TrimSettings, WindTunnelTrim, trim, trim_dataset
     output_path("--plot", plot, PLOT_SUFFIXES)
     output_path("--save", save, (".nc",))
     if modes < 1:

@@ -19,7 +19,7 @@ import yaml
 from pydantic import ValidationError
 
 from rotorelastic.config.schema import Case, MaterialSpec, WallsSpec
-from rotorelastic.errors import InputError
+from rotorelastic.errors import SOURCE, InputError
 
 MAX_YAML_NODES = 200_000
 """Largest document a case or sweep file may expand to (aliases counted each time they
@@ -202,17 +202,13 @@ def _preset_data(name: str) -> dict[str, Any]:
     return json.loads(_preset_data_cached(name))
 
 
-LOADED_CASE: dict[str, str | None] = {"path": None}
-"""The case file read last (the command line names it in its error messages)."""
-
-
 def load_case(path: str | Path) -> Case:
     """Read and validate a YAML case file.
 
     Files the case refers to (``blade.stations`` as a CSV file, ``blade.file.path``, C81
     airfoil files) are found relative to the case file.
     """
-    LOADED_CASE["path"] = str(path)
+    SOURCE["case"] = str(path)
     return load_case_data(read_case_data(path), str(path))
 
 

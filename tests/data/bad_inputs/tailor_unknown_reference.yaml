@@ -1,3 +1,3 @@
 # args: tailor --reference no_such --max-evaluations 4
-# field: reference
+# field: --reference
 preset: model_rotor
