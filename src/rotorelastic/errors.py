@@ -6,7 +6,6 @@ can print it as one paragraph and exit with status 2.
 
 from __future__ import annotations
 
-
 SOURCE: dict[str, str | None] = {"case": None}
 """The case file being read (set by ``config.load_case``), for the command line to name in
 its messages."""
