@@ -344,7 +344,12 @@ def main(argv: list[str] | None = None) -> int:  # pragma: no cover - command li
     """Write the generated module beside this file (or to the path given)."""
     argv = sys.argv[1:] if argv is None else argv
     path = Path(argv[0]) if argv else GENERATED_PATH
-    path.write_text(generate(), encoding="utf-8")
+    source = generate()
+    path.write_text(source, encoding="utf-8")
+    from rotorelastic.beam.kernels import KERNELS_PATH, kernel_source
+
+    target = path.with_name(KERNELS_PATH.name) if argv else KERNELS_PATH
+    target.write_text(kernel_source(source), encoding="utf-8")
     return 0
 
 

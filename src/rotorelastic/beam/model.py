@@ -27,7 +27,7 @@ import numpy as np
 import scipy.sparse as sps
 from numpy.typing import NDArray
 
-from rotorelastic.beam import _generated
+from rotorelastic.beam import _generated, kernels
 from rotorelastic.beam.derive import FIELDS, STIFFNESS_ENTRIES
 from rotorelastic.beam.shape import (
     ELEMENT_DOFS,
@@ -377,8 +377,20 @@ class BladeModel:
 
     def fields(self, q: NDArray) -> NDArray:
         """Field quantities (..., n_elements, n_gauss, 14) at the Gauss points."""
-        qe = self.element_values(q)
-        return np.matmul(self.shape, qe[..., :, None, :, None])[..., 0]
+        q = np.asarray(q, dtype=float)
+        ne, ng, nf, _ = self.shape.shape
+        flat = q.reshape(-1, self.n_dof) @ self._field_map
+        return flat.reshape((*q.shape[:-1], ne, ng, nf))
+
+    @cached_property
+    def _field_map(self) -> NDArray:
+        """The linear map from free DOF to the field quantities at every Gauss point,
+        (n_dof, n_elements * n_gauss * 14): the gather of element DOF composed with the
+        shape functions, one matrix product per evaluation."""
+        eye = np.eye(self.n_dof)
+        qe = self.element_values(eye)  # (n_dof, ne, 23)
+        per_dof = np.matmul(self.shape, qe[:, :, None, :, None])[..., 0]
+        return np.ascontiguousarray(per_dof.reshape(self.n_dof, -1))
 
     @cached_property
     def _weighted_shape_t(self) -> NDArray:
@@ -735,7 +747,7 @@ def assemble(
 
     if not tangents:
         fd, fdd = rate_fields(qd), rate_fields(qdd)
-        e = _generated.residual_density(f, fd, fdd, stiffness, mass, geometry)
+        e = kernels.residual_density(f, fd, fdd, stiffness, mass, geometry)
         j_f = j_fd = j_fdd = None
         strain = kinetic = np.zeros(e.shape[:-1])
         rates = False

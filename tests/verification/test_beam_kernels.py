@@ -1,0 +1,56 @@
+"""The compiled residual kernel is the generated NumPy residual, to round-off.
+
+The kernel module is the committed text transformation of the generated module (so the
+two cannot drift apart), and its values equal the NumPy path on random inputs, on a
+broadcast batch, and through the assembled beam residual of a real blade.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from rotorelastic.beam import _generated, kernels
+
+pytest.importorskip("numba")
+
+
+def test_committed_kernel_module_is_the_transformation_of_the_generated_module():
+    generated = kernels.Path(_generated.__file__).read_text(encoding="utf-8")
+    committed = kernels.KERNELS_PATH.read_text(encoding="utf-8")
+    assert kernels.kernel_source(generated) == committed, (
+        "run `python -m rotorelastic.beam.derive` (or rewrite _generated_kernels.py from "
+        "kernels.kernel_source) and commit")
+
+
+def test_compiled_residual_equals_numpy_on_random_points():
+    assert kernels.compiled_residual() is not None
+    rng = np.random.default_rng(3)
+    args = [rng.normal(size=(257, n)) for n in (14, 14, 14, 21, 6, 5)]
+    a = kernels.residual_density(*args)
+    b = _generated.residual_density(*args)
+    np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-13 * np.abs(b).max())
+
+
+def test_compiled_residual_broadcasts_like_numpy():
+    rng = np.random.default_rng(4)
+    f, fd, fdd = (rng.normal(size=(3, 11, 14)) for _ in range(3))
+    k, mass = rng.normal(size=(11, 21)), rng.normal(size=(11, 6))
+    geometry = rng.normal(size=(3, 11, 5))
+    a = kernels.residual_density(f, fd, fdd, k, mass, geometry)
+    b = _generated.residual_density(f, fd, fdd, k, mass, geometry)
+    assert a.shape == b.shape == (3, 11, 14)
+    np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-13 * np.abs(b).max())
+
+
+def test_blade_residual_is_the_same_on_both_paths(monkeypatch):
+    from rotorelastic.beam import assemble, discretize
+    from rotorelastic.config import build_blade, load_case_data
+
+    model = discretize(build_blade(load_case_data({"preset": "model_rotor"})))
+    rng = np.random.default_rng(5)
+    q, qd, qdd = (1e-2 * rng.normal(size=(4, model.n_dof)) for _ in range(3))
+    fast = assemble(model, q, qd, qdd, tangents=False).residual
+    monkeypatch.setitem(kernels._COMPILED, "residual", None)
+    slow = assemble(model, q, qd, qdd, tangents=False).residual
+    np.testing.assert_allclose(fast, slow, rtol=1e-12, atol=1e-12 * np.abs(slow).max())
