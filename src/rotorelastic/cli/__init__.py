@@ -70,7 +70,10 @@ def main(argv: list[str] | None = None) -> int:
     _DEBUG["on"] = "--debug" in (sys.argv[1:] if argv is None else argv)
     SOURCE["case"] = None
     try:
-        app(args=argv, standalone_mode=False)
+        from rotorelastic.threads import blas_threads
+
+        with blas_threads(1):
+            app(args=argv, standalone_mode=False)
     except InputError as exc:
         case = SOURCE["case"]
         where = "" if case is None or exc.field.startswith("-") or case in str(exc) else (

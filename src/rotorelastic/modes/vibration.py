@@ -41,6 +41,7 @@ from scipy.linalg import cholesky, eigh, solve_triangular
 from rotorelastic.beam.model import Blade, BladeModel, assemble
 from rotorelastic.errors import InputError
 from rotorelastic.modes.steady import SteadyState, as_model, newton
+from rotorelastic.threads import one_blas_thread
 
 
 class ModeKind(enum.Enum):
@@ -340,6 +341,7 @@ def _complex_eigen(
     return lam.imag, -lam.real, phi
 
 
+@one_blas_thread
 def rotating_modes(
     blade: Blade | BladeModel,
     steady: SteadyState | None = None,
@@ -416,6 +418,7 @@ def rotating_modes(
     )
 
 
+@one_blas_thread
 def fan_plot(
     blade: Blade | BladeModel,
     rotor_speeds: NDArray | list[float],

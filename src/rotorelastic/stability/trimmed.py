@@ -28,6 +28,7 @@ from rotorelastic.rotor import RotorModel
 from rotorelastic.stability.analysis import StabilityMethod, StabilityResult
 from rotorelastic.stability.equilibrium import Equilibrium, analyse
 from rotorelastic.stability.linearize import PeriodicLinearSystem
+from rotorelastic.threads import one_blas_thread
 from rotorelastic.trim import PropulsiveTrim, TrimSettings, TrimSolution, WindTunnelTrim, trim
 from rotorelastic.trim.vehicle import Vehicle
 
@@ -72,6 +73,7 @@ def trimmed_equilibrium(solution: TrimSolution) -> Equilibrium:
                        np.asarray(solution.hub.coefficients, float), solution.iterations)
 
 
+@one_blas_thread
 def trimmed_stability(
     rotor: RotorModel,
     vehicle: Vehicle,

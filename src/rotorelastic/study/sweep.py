@@ -288,9 +288,12 @@ def _atomic_write(path: Path, text: str) -> None:
 
 def run_point(analysis: Analysis, index: int, params: dict[str, Any]) -> dict[str, Any]:
     """Run one point, catching its failure into the record."""
+    from rotorelastic.threads import blas_threads
+
     start = time.perf_counter()
     try:
-        results = dict(analysis(params))
+        with blas_threads(1):
+            results = dict(analysis(params))
         status, error = "ok", None
         bad = [k for k, v in results.items() if _non_finite(v)]
         if bad:

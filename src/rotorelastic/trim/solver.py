@@ -60,6 +60,7 @@ from rotorelastic.inflow import Drees, LinearInflow
 from rotorelastic.response.blade import BladeResponse, blade_response
 from rotorelastic.response.timefe import TimeMesh
 from rotorelastic.rotor import Controls, Flight, HubLoads, RotorModel, hub_loads, root_loads
+from rotorelastic.threads import one_blas_thread
 from rotorelastic.trim.vehicle import Vehicle, VehicleLoads, vehicle_balance
 
 MAX_ADVANCE_RATIO = 0.5
@@ -325,6 +326,7 @@ def _initial_guess(rotor: RotorModel, mu: float, target, inflow_model) -> NDArra
     return np.array([theta, 0.0, 0.0, *extra])
 
 
+@one_blas_thread
 def trim(
     rotor: RotorModel,
     advance_ratio: float,
