@@ -50,7 +50,27 @@ def test_blade_residual_is_the_same_on_both_paths(monkeypatch):
     model = discretize(build_blade(load_case_data({"preset": "model_rotor"})))
     rng = np.random.default_rng(5)
     q, qd, qdd = (1e-2 * rng.normal(size=(4, model.n_dof)) for _ in range(3))
+    assert kernels.compiled("residual_density_points") is not None  # loaded: used at any size
     fast = assemble(model, q, qd, qdd, tangents=False).residual
-    monkeypatch.setitem(kernels._COMPILED, "residual", None)
+    monkeypatch.setattr(kernels, "_COMPILED", {name: None for name in (
+        "residual_density_points", "density_points", "density_at_rest_points")})
     slow = assemble(model, q, qd, qdd, tangents=False).residual
     np.testing.assert_allclose(fast, slow, rtol=1e-12, atol=1e-12 * np.abs(slow).max())
+
+
+def test_compiled_density_and_jacobians_equal_numpy():
+    rng = np.random.default_rng(6)
+    args = [rng.normal(size=(1200, n)) for n in (14, 14, 14, 21, 6, 5)]
+    assert kernels.compiled("density_points", 1200) is not None
+    for a, b in zip(kernels.density(*args), _generated.density(*args), strict=True):
+        np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-13 * max(np.abs(b).max(), 1.0))
+    rest = (args[0], *args[3:])
+    for a, b in zip(kernels.density_at_rest(*rest), _generated.density_at_rest(*rest),
+                    strict=True):
+        np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-13 * max(np.abs(b).max(), 1.0))
+
+
+def test_small_calls_take_the_numpy_path_until_numba_is_loaded(monkeypatch):
+    monkeypatch.setattr(kernels, "_COMPILED", {})
+    assert kernels.compiled("residual_density_points", 24) is None
+    assert "residual_density_points" not in kernels._COMPILED

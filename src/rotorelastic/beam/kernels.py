@@ -1,6 +1,6 @@
-"""Compiled beam kernels: the generated residual density as a Numba point loop.
+"""Compiled beam kernels: the generated densities as Numba point loops.
 
-``_generated.residual_density`` evaluates the Euler–Lagrange density with NumPy array
+``_generated`` evaluates the Euler–Lagrange density (and its Jacobians) with NumPy array
 expressions, one temporary array per common subexpression. The same expressions, written
 per point in a loop, are compiled by Numba (``_generated_kernels.py``, produced from
 ``_generated.py`` by :func:`kernel_source`, a text transformation, and committed beside
@@ -23,35 +23,57 @@ from rotorelastic.beam import _generated
 KERNELS_PATH = Path(__file__).with_name("_generated_kernels.py")
 
 
-def kernel_source(generated: str) -> str:
-    """Source of the point-loop kernel module made from the generated module's text."""
-    match = re.search(r"\ndef residual_density\(.*?\n(?=\n\ndef |\Z)", generated, re.S)
+_KERNELS = (
+    # generated function, kernel name, inputs, outputs
+    ("residual_density", "residual_density_points", "f, fd, fdd, k, mass, geometry", "e"),
+    ("density", "density_points", "f, fd, fdd, k, mass, geometry",
+     "e, j_f, j_fd, j_fdd, strain, kinetic"),
+    ("density_at_rest", "density_at_rest_points", "f, k, mass, geometry",
+     "e, j_f, j_fd, j_fdd, strain, kinetic"),
+)
+
+
+def _body(generated: str, name: str) -> list[str]:
+    match = re.search(rf"\ndef {name}\(.*?\n(?=\n\ndef |\Z)", generated, re.S)
     if match is None:
-        raise ValueError("the generated module has no residual_density")
+        raise ValueError(f"the generated module has no {name}")
     body = match.group(0).split('    """', 2)[2].split("\n", 1)[1]  # after the docstring
     lines = []
     for line in body.splitlines():
         stripped = line.strip()
-        if not stripped or stripped.startswith(("shape =", "zero =", "e = np.zeros", "return")):
+        if not stripped or stripped.startswith(("shape =", "zero =", "return")):
             continue
+        if re.match(r"\w+ = np\.zeros\(", stripped):
+            continue  # the outputs come preallocated (zeros)
+        stripped = re.sub(r"^(strain|kinetic) = zero \+ \((.*)\)$", r"\1[p] = \2", stripped)
         lines.append("        " + stripped.replace("[..., ", "[p, "))
-    header = [
+    return lines
+
+
+def kernel_source(generated: str) -> str:
+    """Source of the point-loop kernel module made from the generated module's text."""
+    out = [
         '"""Generated from ``_generated.py`` by ``rotorelastic.beam.kernels.kernel_source``;',
         'do not edit (``python -m rotorelastic.beam.derive`` writes both)."""',
         "",
         "# ruff: noqa",
         "# fmt: off",
         "import numpy as np",
-        "",
-        "",
-        "def residual_density_points(f, fd, fdd, k, mass, geometry, e):",
-        '    """``residual_density`` at points p of 2-D inputs (points, entries) into e."""',
-        "    for p in range(f.shape[0]):",
     ]
-    return "\n".join(header + lines) + "\n"
+    for name, kernel, inputs, outputs in _KERNELS:
+        out += [
+            "",
+            "",
+            f"def {kernel}({inputs}, {outputs}):",
+            f'    """``{name}`` at points p of 2-D inputs (points, entries), into zeroed',
+            '    outputs."""',
+            "    for p in range(f.shape[0]):",
+            *_body(generated, name),
+        ]
+    return "\n".join(out) + "\n"
 
 
-def _load_compiled():
+def _load_compiled(name: str):
     if os.environ.get("ROTORELASTIC_NUMBA", "1") == "0":
         return None
     try:
@@ -60,32 +82,94 @@ def _load_compiled():
         return None
     from rotorelastic.beam import _generated_kernels
 
-    return numba.njit(cache=True, nogil=True)(_generated_kernels.residual_density_points)
+    return numba.njit(cache=True, nogil=True)(getattr(_generated_kernels, name))
 
 
 _COMPILED: dict[str, object] = {}
 
+COMPILED_MIN_POINTS = 1000
+"""Below this many points a call takes the NumPy path: a modal analysis of a few dozen
+Gauss points is not worth loading Numba and its cached kernels (about 0.7 s once per
+process); a periodic response or a linearization (72 azimuths x the Gauss points) is."""
+
+
+def compiled(name: str = "residual_density_points", points: int | None = None):
+    """A compiled kernel, or None when Numba is not available (or switched off), or when
+    a call of ``points`` points is too small to be worth it."""
+    if points is not None and points < COMPILED_MIN_POINTS and name not in _COMPILED:
+        return None
+    if name not in _COMPILED:
+        _COMPILED[name] = _load_compiled(name)
+    return _COMPILED[name]
+
 
 def compiled_residual():
-    """The compiled kernel, or None when Numba is not available (or switched off)."""
-    if "residual" not in _COMPILED:
-        _COMPILED["residual"] = _load_compiled()
-    return _COMPILED["residual"]
+    """The compiled residual kernel, or None (see :func:`compiled`)."""
+    return compiled("residual_density_points")
+
+
+def _count(shape: tuple[int, ...]) -> int:
+    return int(np.prod(shape, dtype=np.int64))
+
+
+def _flat(shape: tuple[int, ...], a: NDArray) -> NDArray:
+    a = np.asarray(a, dtype=float)
+    a = np.broadcast_to(a, (*shape, a.shape[-1]))
+    return np.ascontiguousarray(a.reshape(-1, a.shape[-1]))
+
+
+def _outputs(shape: tuple[int, ...], jacobians: bool):
+    n = _generated.N_FIELDS
+    count = int(np.prod(shape, dtype=np.int64))
+    e = np.zeros((count, n))
+    if not jacobians:
+        return (e,)
+    return (e, np.zeros((count, n, n)), np.zeros((count, n, n)), np.zeros((count, n, n)),
+            np.zeros(count), np.zeros(count))
+
+
+def _shaped(shape: tuple[int, ...], outs):
+    n = _generated.N_FIELDS
+    e, *rest = outs
+    if not rest:
+        return e.reshape((*shape, n))
+    jf, jfd, jfdd, strain, kinetic = rest
+    return (e.reshape((*shape, n)), jf.reshape((*shape, n, n)), jfd.reshape((*shape, n, n)),
+            jfdd.reshape((*shape, n, n)), strain.reshape(shape), kinetic.reshape(shape))
+
+
+def density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: NDArray,
+            geometry: NDArray):
+    """``_generated.density`` through the compiled kernel where it is available."""
+    shape = np.broadcast_shapes(f.shape[:-1], fd.shape[:-1], fdd.shape[:-1], k.shape[:-1],
+                                mass.shape[:-1], geometry.shape[:-1])
+    kernel = compiled("density_points", _count(shape))
+    if kernel is None:
+        return _generated.density(f, fd, fdd, k, mass, geometry)
+    outs = _outputs(shape, True)
+    kernel(*(_flat(shape, a) for a in (f, fd, fdd, k, mass, geometry)), *outs)
+    return _shaped(shape, outs)
+
+
+def density_at_rest(f: NDArray, k: NDArray, mass: NDArray, geometry: NDArray):
+    """``_generated.density_at_rest`` through the compiled kernel where it is available."""
+    shape = np.broadcast_shapes(f.shape[:-1], k.shape[:-1], mass.shape[:-1], geometry.shape[:-1])
+    kernel = compiled("density_at_rest_points", _count(shape))
+    if kernel is None:
+        return _generated.density_at_rest(f, k, mass, geometry)
+    outs = _outputs(shape, True)
+    kernel(*(_flat(shape, a) for a in (f, k, mass, geometry)), *outs)
+    return _shaped(shape, outs)
 
 
 def residual_density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: NDArray,
                      geometry: NDArray) -> NDArray:
     """``_generated.residual_density`` through the compiled kernel where it is available."""
-    kernel = compiled_residual()
-    if kernel is None:
-        return _generated.residual_density(f, fd, fdd, k, mass, geometry)
     shape = np.broadcast_shapes(f.shape[:-1], fd.shape[:-1], fdd.shape[:-1], k.shape[:-1],
                                 mass.shape[:-1], geometry.shape[:-1])
-
-    def flat(a: NDArray) -> NDArray:
-        a = np.broadcast_to(np.asarray(a, dtype=float), (*shape, a.shape[-1]))
-        return np.ascontiguousarray(a.reshape(-1, a.shape[-1]))
-
-    out = np.empty((int(np.prod(shape, dtype=np.int64)), _generated.N_FIELDS))
-    kernel(flat(f), flat(fd), flat(fdd), flat(k), flat(mass), flat(geometry), out)
-    return out.reshape((*shape, _generated.N_FIELDS))
+    kernel = compiled("residual_density_points", _count(shape))
+    if kernel is None:
+        return _generated.residual_density(f, fd, fdd, k, mass, geometry)
+    outs = _outputs(shape, False)
+    kernel(*(_flat(shape, a) for a in (f, fd, fdd, k, mass, geometry)), *outs)
+    return _shaped(shape, outs)

@@ -27,7 +27,7 @@ import numpy as np
 import scipy.sparse as sps
 from numpy.typing import NDArray
 
-from rotorelastic.beam import _generated, kernels
+from rotorelastic.beam import kernels
 from rotorelastic.beam.derive import FIELDS, STIFFNESS_ENTRIES
 from rotorelastic.beam.shape import (
     ELEMENT_DOFS,
@@ -752,12 +752,12 @@ def assemble(
         strain = kinetic = np.zeros(e.shape[:-1])
         rates = False
     elif at_rest:
-        e, j_f, j_fd, j_fdd, strain, kinetic = _generated.density_at_rest(
+        e, j_f, j_fd, j_fdd, strain, kinetic = kernels.density_at_rest(
             f, stiffness, mass, geometry
         )
     else:
         fd, fdd = rate_fields(qd), rate_fields(qdd)
-        e, j_f, j_fd, j_fdd, strain, kinetic = _generated.density(
+        e, j_f, j_fd, j_fdd, strain, kinetic = kernels.density(
             f, fd, fdd, stiffness, mass, geometry
         )
     shp = (*batch, ne, ng)
