@@ -23,7 +23,9 @@ def _table(headers: list[str], rows: list[list[str]]) -> str:
 def _table1() -> str:
     from rotorelastic.config import from_unit, load_case_data, to_unit
     case = load_case_data({"preset": "model_rotor"})
-    r, v = case.rotor, case.vehicle
+    r, v, flight = case.rotor, case.vehicle, case.flight
+    assert r is not None and v is not None and flight is not None  # the preset has them
+    assert r.mass_per_length is not None
     inch = from_unit(1.0, "in", "m")
     rows = [
         ["Number of blades", f"{r.blades}"],
@@ -32,7 +34,7 @@ def _table1() -> str:
         ["Rotor speed, rpm", f"{to_unit(r.rotor_speed, 'rad/s', 'rpm'):.0f}"],
         ["Lock number", f"{r.lock_number}"],
         ["Solidity", f"{r.solidity}"],
-        ["Thrust ratio C_T/sigma", f"{case.flight.ct_sigma}"],
+        ["Thrust ratio C_T/sigma", f"{flight.ct_sigma}"],
         ["Hub length x_hub/R", f"{r.hub_length / r.radius:.3f}"],
         ["Precone, deg", f"{to_unit(r.precone, 'rad', 'deg'):.0f}"],
         ["Pretwist, deg", f"{to_unit(r.pretwist, 'rad', 'deg'):.0f}"],
@@ -94,7 +96,7 @@ def _stability_report(data: dict, figures: Path) -> list[str]:
     from rotorelastic.plots.stability import damping_plot, error_bars
     from rotorelastic.study.reproduce import fig12_errors, stability_findings
 
-    kim = data.get("fig5_7_kim", data.get("quick_kim"))
+    kim = data["fig5_7_kim"] if "fig5_7_kim" in data else data["quick_kim"]
     none = data.get("fig8_10_none")
     errs = data.get("fig12_mu035")
     lag = kim["lag_damping_per_rev"]
@@ -112,7 +114,7 @@ def _stability_report(data: dict, figures: Path) -> list[str]:
               "(`stability.trimmed.trimmed_stability`), model rotor, 8 modes, quasi-steady "
               "aerodynamics, C_T/sigma = 0.08; run by the sweep engine "
               "(`analysis: stability`). Lag damping per rev, positive = stable."]
-    figs = [("fig5_pitch_lag", ("baseline", "symmetric_a", "symmetric_b"), "Fig. 5: pitch-lag"),
+    figs: list[tuple[str, tuple[str, ...], str]] = [("fig5_pitch_lag", ("baseline", "symmetric_a", "symmetric_b"), "Fig. 5: pitch-lag"),
             ("fig6_pitch_flap", ("baseline", "symmetric_c", "symmetric_d"), "Fig. 6: pitch-flap"),
             ("fig7_tension_pitch", ("baseline", "antisymmetric_a", "antisymmetric_b"),
              "Fig. 7: tension-pitch")]
@@ -121,10 +123,11 @@ def _stability_report(data: dict, figures: Path) -> list[str]:
             damping_plot(series(kim, layups), figures / f"{name}.png", title=f"{title} (kim)")
             blocks.append(f"![{title}](figures/{name}.png)")
     if none is not None:
-        for name, layups, title in (
+        shear_figs: tuple[tuple[str, tuple[str, ...], str], ...] = (
                 ("fig8_shear_sym_ab", ("symmetric_a", "symmetric_b"), "Fig. 8"),
                 ("fig9_shear_base_c", ("baseline", "symmetric_c"), "Fig. 9"),
-                ("fig10_shear_anti_ab", ("antisymmetric_a", "antisymmetric_b"), "Fig. 10")):
+                ("fig10_shear_anti_ab", ("antisymmetric_a", "antisymmetric_b"), "Fig. 10"))
+        for name, layups, title in shear_figs:
             s = {**series(kim, layups, ", kim"), **series(none, layups, ", no shear")}
             damping_plot(s, figures / f"{name}.png", title=f"{title}: shear kim vs none")
             blocks.append(f"![{title}](figures/{name}.png)")
@@ -151,7 +154,7 @@ def _stability_report(data: dict, figures: Path) -> list[str]:
               f"{float(e['error_percent'].sel(layup=x, shear='unity')):.1f}"]
              for x in e.layup.values]))
     findings = stability_findings(kim, none, errs)
-    yes = {True: "yes", False: "no", None: "-"}
+    yes: dict[object, str] = {True: "yes", False: "no", None: "-"}
     blocks.append("### The paper's findings beside ours")
     blocks.append(_table(["the paper states", "we compute", "agree?"],
                          [[str(f["paper"]), str(f["ours"]), yes[f["agree"]]] for f in findings]))

@@ -12,7 +12,7 @@ import numpy as np
 import xarray as xr
 
 from rotorelastic.config import build_blade, build_box, from_unit, load_case_data, preset_layups
-from rotorelastic.modes import fan_plot, rotating_modes
+from rotorelastic.modes import FanPlot, fan_plot, rotating_modes
 from rotorelastic.section import ShearModel, box_section_properties
 from rotorelastic.study.design import fundamental_frequencies
 from rotorelastic.study.sweep import Grid
@@ -65,7 +65,7 @@ def section_table(layups: tuple[str, ...] = TABLE2_LAYUPS) -> xr.Dataset:
         "kGA_chordwise": (1, 1, "N"),
         "kGA_flapwise": (2, 2, "N"),
     }
-    data = {k: [] for k in terms}
+    data: dict[str, list[float]] = {k: [] for k in terms}
     kh, kv, walls = [], [], []
     for layup in layups:
         case = _case(layup)
@@ -118,7 +118,7 @@ def frequency_table(
 
 def fan_dataset(
     layup: str = "baseline", rpm: np.ndarray | None = None
-) -> tuple[xr.Dataset, object]:
+) -> tuple[xr.Dataset, FanPlot]:
     """Fan plot of the model rotor (frequencies in Hz over rpm)."""
     rpm = np.arange(0.0, 801.0, 25.0) if rpm is None else np.asarray(rpm, float)
     fan = fan_plot(build_blade(_case(layup)), rpm * from_unit(1.0, "rpm", "rad/s"), n_modes=8)
@@ -247,7 +247,7 @@ def stability_findings(
         b = [_increase(kim, "antisymmetric_b", m) for m in mus]
         add("antisymmetric_b", f"{min(b):+.0f} .. {max(b):+.0f} % vs baseline over mu",
             bool(max(b) < 0))
-    if _has(none, "symmetric_a") and _has(kim, "symmetric_a"):
+    if none is not None and _has(none, "symmetric_a") and _has(kim, "symmetric_a"):
         n = none["lag_damping_per_rev"].sel(layup="symmetric_a").values
         k = lag.sel(layup="symmetric_a").values
         add("symmetric_a_shear", f"no shear: min {np.nanmin(n):+.4f} /rev; kim: min "
