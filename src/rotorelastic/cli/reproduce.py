@@ -114,7 +114,8 @@ def _stability_report(data: dict, figures: Path) -> list[str]:
               "(`stability.trimmed.trimmed_stability`), model rotor, 8 modes, quasi-steady "
               "aerodynamics, C_T/sigma = 0.08; run by the sweep engine "
               "(`analysis: stability`). Lag damping per rev, positive = stable."]
-    figs: list[tuple[str, tuple[str, ...], str]] = [("fig5_pitch_lag", ("baseline", "symmetric_a", "symmetric_b"), "Fig. 5: pitch-lag"),
+    figs: list[tuple[str, tuple[str, ...], str]] = [
+            ("fig5_pitch_lag", ("baseline", "symmetric_a", "symmetric_b"), "Fig. 5: pitch-lag"),
             ("fig6_pitch_flap", ("baseline", "symmetric_c", "symmetric_d"), "Fig. 6: pitch-flap"),
             ("fig7_tension_pitch", ("baseline", "antisymmetric_a", "antisymmetric_b"),
              "Fig. 7: tension-pitch")]
