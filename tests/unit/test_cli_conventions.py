@@ -16,7 +16,8 @@ def test_start_up_imports_no_physics():
     """The command's start-up (its help) loads no solver: imports happen on demand."""
     code = ("import sys; from rotorelastic.cli import main; main(['--help']); "
             "print(sorted(m for m in sys.modules if m.startswith('rotorelastic.') and "
-            "not m.startswith(('rotorelastic.cli', 'rotorelastic.errors', 'rotorelastic.threads'))))")
+            "not m.startswith(('rotorelastic.cli', 'rotorelastic.errors', "
+            "'rotorelastic.threads'))))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True)
     assert out.stdout.strip().splitlines()[-1] == "[]"
