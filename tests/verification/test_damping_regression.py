@@ -1,0 +1,41 @@
+"""Regression guard (not a validation): every mode's damping and frequency at four
+trimmed stability points, pinned to 1e-8, so that speed work (compiled kernels, solver
+changes) cannot change results unnoticed.
+
+The pinned values (``tests/data/regression/trimmed_dampings.json``) were computed by this
+package (propulsive trim, quasi-steady Floquet, model rotor, 8 modes, C_T/sigma = 0.08)
+with the compiled kernels; the NumPy path gives the same to round-off
+(``test_beam_kernels.py``). Regenerate them only for a deliberate change of the model,
+and say so in the commit.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from rotorelastic.config import load_case_data
+from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.section import ShearModel
+from rotorelastic.stability.trimmed import trimmed_stability
+from rotorelastic.study.analyses import stability_rotor
+
+PINNED = json.loads((Path(__file__).parents[1] / "data" / "regression" /
+                     "trimmed_dampings.json").read_text())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("point", sorted(PINNED))
+def test_every_damping_is_unchanged(point):
+    layup, mu = point.split("@")
+    case = load_case_data({"preset": "model_rotor", "section": {"layup": layup}})
+    rotor = stability_rotor(case, ShearModel(case.shear))
+    result = trimmed_stability(rotor, build_vehicle(case), 0.08, float(mu)).result
+    ours = {lab: (float(d), float(f))
+            for lab, d, f in zip(result.labels, result.damping, result.frequency, strict=True)}
+    assert set(ours) == set(PINNED[point])
+    for label, (damping, frequency) in PINNED[point].items():
+        assert ours[label][0] == pytest.approx(damping, rel=1e-8, abs=1e-10), label
+        assert ours[label][1] == pytest.approx(frequency, rel=1e-8, abs=1e-10), label
