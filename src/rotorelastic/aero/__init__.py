@@ -54,6 +54,7 @@ from rotorelastic.aero.loads import (
     LeishmanBeddoes,
     QuasiSteady,
     SectionGeometry,
+    SectionLoadModel,
     SectionLoads,
     virtual_work_loads,
 )
@@ -74,6 +75,7 @@ __all__ = [
     "RecursiveResponse",
     "SectionGeometry",
     "SectionKinematics",
+    "SectionLoadModel",
     "SectionLoads",
     "SectionState",
     "SpanwiseAirfoil",

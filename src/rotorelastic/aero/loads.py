@@ -42,6 +42,7 @@ Leishman, J. G., Nguyen, K. Q., AIAA Journal 28(5), 1990.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -222,6 +223,21 @@ def _assemble(
         force_rotating=f_rot,
         alpha_effective=alpha_eff,
     )
+
+
+@runtime_checkable
+class SectionLoadModel(Protocol):
+    """What the rotor asks of a section-load model: loads from kinematics and geometry.
+
+    :class:`QuasiSteady` is one; the Leishman–Beddoes states are carried by the unsteady
+    rotor equations (``rotor.unsteady``) on top of such a model. ``airfoil`` is the
+    airfoil the model reads (the rotor replaces it for spanwise airfoils).
+    """
+
+    @property
+    def airfoil(self) -> Airfoil: ...
+
+    def loads(self, kin: SectionKinematics, geometry: SectionGeometry) -> SectionLoads: ...
 
 
 @dataclass(frozen=True)

@@ -59,6 +59,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any
 
 FIELDS: tuple[str, ...] = (
     "u",
@@ -277,7 +278,9 @@ def generate() -> str:  # pragma: no cover - run by the regeneration test
     d = energy_densities()
     E, jac = euler_lagrange(d)
     n = len(FIELDS)
-    exprs = [(("e", (k,)), E[k]) for k in range(n)]
+    exprs: list[tuple[tuple[str, tuple[int, ...]], Any]] = [
+        (("e", (k,)), E[k]) for k in range(n)
+    ]
     for name in ("f", "fd", "fdd"):
         for a in range(n):
             for b in range(n):

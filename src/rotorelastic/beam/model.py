@@ -623,11 +623,18 @@ def discretize(blade: Blade, n_gauss: int = 6) -> BladeModel:
     return model
 
 
+def formed(matrix: NDArray | None) -> NDArray:
+    """A matrix of a :class:`BeamSystem` that the assembly was asked to form."""
+    if matrix is None:
+        raise ValueError("the system was assembled without this matrix (tangents/rates off)")
+    return matrix
+
+
 def elastic_stiffness(model: BladeModel) -> NDArray:
     """Linear elastic stiffness K_e of the nonrotating, undeflected blade (nondimensional)."""
     zero = np.zeros(model.n_dof)
-    return assemble(dataclasses.replace(model, damping_matrix=None), zero, rotor_speed=0.0,
-                    rates=False).stiffness
+    return formed(assemble(dataclasses.replace(model, damping_matrix=None), zero,
+                           rotor_speed=0.0, rates=False).stiffness)
 
 
 @dataclass(frozen=True)
@@ -786,7 +793,7 @@ def assemble(
         return model.scatter_matrix(me)
 
     mats = [
-        matrix(j) if wanted else None
+        matrix(j) if wanted and j is not None else None
         for j, wanted in ((j_f, tangents), (j_fd, rates), (j_fdd, rates))
     ]
     k_s = model.root_springs

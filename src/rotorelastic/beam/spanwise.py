@@ -137,10 +137,8 @@ def interpolate_section(a: SectionProperties, b: SectionProperties, t: float) ->
         (1 - t) * ma.inertia_lag + t * mb.inertia_lag,
         (1 - t) * ma.inertia_product + t * mb.inertia_product,
     )
-    k = tuple(
-        float((1 - t) * x + t * y)
-        for x, y in zip(a.shear_correction, b.shear_correction, strict=True)
-    )
+    (ka, kb), (la, lb) = a.shear_correction, b.shear_correction
+    k = (float((1 - t) * ka + t * la), float((1 - t) * kb + t * lb))
     uniform = (1 - t) * a.uniform_stiffness + t * b.uniform_stiffness
     nonuniform = None
     if a.nonuniform_stiffness is not None and b.nonuniform_stiffness is not None:

@@ -97,9 +97,10 @@ def main(argv: list[str] | None = None) -> int:
     except Exception as exc:
         # Usage errors of the command-line parser carry their own message and exit code.
         code = getattr(exc, "exit_code", None)
-        if callable(getattr(exc, "show", None)) and isinstance(code, int):
-            exc.show()
-            return int(exc.exit_code)
+        show = getattr(exc, "show", None)
+        if callable(show) and isinstance(code, int):
+            show()
+            return code
         if _DEBUG["on"]:
             raise
         if isinstance(exc, OSError):

@@ -232,7 +232,8 @@ def design_section(
     cfg = load_case(case)
     model = build_section(cfg)
     if model.box is None:
-        raise InputError("section.type", cfg.section.type, "design-section needs a box section")
+        kind = cfg.section.type if cfg.section is not None else "(missing)"
+        raise InputError("section.type", kind, "design-section needs a box section")
     if cfg.rotor is None or cfg.rotor.mass_per_length is None:
         raise InputError("rotor.mass_per_length", "(missing)", "the total mass per length to keep")
     blade = build_blade(cfg, n_elements=elements, section=model.properties)

@@ -1115,7 +1115,9 @@ def read_beamdyn(primary_path: str | Path, *, hub_radius: float = 0.0) -> BladeT
     n_kp = _int(text, kp_line, "kp_total", keys["kp_total"][1][0])
     if n_kp < 3:
         raise InputError(text.at(kp_line, "kp_total"), n_kp, "at least 3 key points")
-    z, tw, rows = [], [], []
+    z: list[float] = []
+    tw: list[float] = []
+    rows: list[int] = []
     line = head + 1  # units
     while len(rows) < n_kp:
         line += 1

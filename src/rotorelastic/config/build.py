@@ -11,6 +11,7 @@ import numpy as np
 from rotorelastic.aero import (
     AnalyticAirfoil,
     Compressibility,
+    SectionLoadModel,
     StationAirfoils,
     naca0012,
     parse_c81,
@@ -526,7 +527,7 @@ def build_rotor_model(
     *,
     n_modes: int = 6,
     mode_selection: tuple[int, ...] | None = None,
-    aero: object | None = None,
+    aero: SectionLoadModel | None = None,
     reference_pitch: float = math.radians(8.0),
     n_elements: int = 6,
 ) -> RotorModel:

@@ -158,7 +158,7 @@ def _format_validation(exc: ValidationError, prefix: str) -> InputError:
     return InputError(field, value, err["msg"])
 
 
-def _validate(model: type, data: Any, prefix: str = ""):
+def _validate(model: Any, data: Any, prefix: str = "") -> Any:
     try:
         return model.model_validate(data)
     except ValidationError as exc:

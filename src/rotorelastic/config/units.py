@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from functools import cache
-from typing import Final
+from typing import Any, Final
 
 import pint
 
@@ -62,7 +62,7 @@ _EXAMPLES: Final[dict[str, str]] = {
 @cache
 def registry() -> pint.UnitRegistry:
     """The package's one unit registry."""
-    ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
+    ureg: pint.UnitRegistry = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
     ureg.define("rev = revolution")
     return ureg
 
@@ -117,7 +117,7 @@ def parse_quantity(text: object, dimension: str, field: str) -> float:
         raise InputError(field, text, allowed)
     ureg = registry()
     try:
-        quantity = ureg.Quantity(text)
+        quantity: Any = ureg.Quantity(text)
     except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError) as exc:
         raise InputError(field, text, allowed, f"unknown unit: {exc}") from None
     except Exception:  # pint raises assorted parser errors on malformed text

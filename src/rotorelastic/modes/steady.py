@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import lu_factor, lu_solve, solve_banded
 
-from rotorelastic.beam.model import Blade, BladeModel, assemble, discretize
+from rotorelastic.beam.model import Blade, BladeModel, assemble, discretize, formed
 from rotorelastic.errors import SolutionError
 
 
@@ -123,7 +123,7 @@ def newton(
         x = x.copy()
         for _ in range(sweeps):
             sys_ = assemble(model, x, rotor_speed=speed, load=load, rates=False)
-            k_uu = sys_.stiffness[(..., *sub)]
+            k_uu = formed(sys_.stiffness)[..., sub[0], sub[1]]
             x[..., axial] += np.linalg.solve(k_uu, -sys_.residual[..., axial, None])[..., 0]
         return x
 
@@ -135,10 +135,11 @@ def newton(
     system = assemble(model, q, rotor_speed=speed, load=load, rates=False)
     norm = np.max(np.abs(system.residual), axis=-1)
     for iteration in range(1, max_iter + 1):
-        solve = tangent_solver(system.stiffness)
+        tangent = formed(system.stiffness)
+        solve = tangent_solver(tangent)
         step = solve(-system.residual)
         step_norm = np.max(np.abs(step), axis=-1)
-        stiff = np.max(np.abs(np.diagonal(system.stiffness, axis1=-2, axis2=-1)), axis=-1)
+        stiff = np.max(np.abs(np.diagonal(tangent, axis1=-2, axis2=-1)), axis=-1)
         # round-off level of the residual: |K| |q| times a few machine epsilons
         floor = 1e-14 * stiff * np.maximum(np.max(np.abs(q), axis=-1), 1e-6)
         scale = 1.0

@@ -38,7 +38,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import cholesky, eigh, solve_triangular
 
-from rotorelastic.beam.model import Blade, BladeModel, assemble
+from rotorelastic.beam.model import Blade, BladeModel, assemble, formed
 from rotorelastic.errors import InputError
 from rotorelastic.modes.steady import SteadyState, as_model, newton
 from rotorelastic.threads import one_blas_thread
@@ -289,9 +289,11 @@ def _tangents(model: BladeModel, q: NDArray, rotor_speed, stretch: bool):
     # the tension of the stiffened blade in the bending rows, the blade's own EA in the
     # axial rows (q holds the axial DOF alone, see tension_state)
     keep = np.array([f != "u" for f in model.dof_fields])
-    stiff = assemble(inextensible(model), q, rotor_speed=rotor_speed, rates=False).stiffness
+    stiff = formed(assemble(inextensible(model), q, rotor_speed=rotor_speed,
+                            rates=False).stiffness)
     both = keep[:, None] & keep[None, :]
-    k = system.stiffness + np.where(both, stiff - system.stiffness, 0.0)
+    own = formed(system.stiffness)
+    k = own + np.where(both, stiff - own, 0.0)
     return dataclasses.replace(system, stiffness=k)
 
 
@@ -306,7 +308,7 @@ def tension_state(model: BladeModel, rotor_speed) -> NDArray:
     q = np.zeros((*speed.shape, model.n_dof))
     for _ in range(3):
         sys_ = assemble(stiff, q, rotor_speed=speed, rates=False)
-        k_uu = sys_.stiffness[..., axial, :][..., :, axial]
+        k_uu = formed(sys_.stiffness)[..., axial, :][..., :, axial]
         q[..., axial] += np.linalg.solve(k_uu, -sys_.residual[..., axial, None])[..., 0]
     return q
 

@@ -33,7 +33,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rotorelastic.beam import assemble
-from rotorelastic.beam.model import generalized_load
+from rotorelastic.beam.model import formed, generalized_load
 from rotorelastic.rotor.model import BladeState, Controls, Flight, RotorModel, aero_loads, expand
 
 FloatArray = NDArray[np.float64]
@@ -51,12 +51,12 @@ def _condensation(rotor: RotorModel, controls: Controls, state: BladeState, step
     ax = rotor.axial
     zero = np.zeros_like(state.q)
     sys = assemble(rotor.beam, state.q, state.qd, zero, pitch=state.pitch)
-    k, c = sys.stiffness, sys.damping
+    k, c = formed(sys.stiffness), formed(sys.damping)
     theta_d = controls.pitch_rate(state.psi)[:, None]
-    ahead = assemble(rotor.beam, state.q + step * state.qd, state.qd, zero,
-                     pitch=state.pitch + step * theta_d[:, 0], rates=False).stiffness
-    behind = assemble(rotor.beam, state.q - step * state.qd, state.qd, zero,
-                      pitch=state.pitch - step * theta_d[:, 0], rates=False).stiffness
+    ahead = formed(assemble(rotor.beam, state.q + step * state.qd, state.qd, zero,
+                            pitch=state.pitch + step * theta_d[:, 0], rates=False).stiffness)
+    behind = formed(assemble(rotor.beam, state.q - step * state.qd, state.qd, zero,
+                             pitch=state.pitch - step * theta_d[:, 0], rates=False).stiffness)
     dk_a = (ahead[:, ax, :] - behind[:, ax, :]) / (2 * step)
     phi = rotor.basis
     k_aa = k[:, ax][:, :, ax]

@@ -39,6 +39,9 @@ from scipy.linalg import lu_factor, lu_solve
 from rotorelastic.aero import (
     QuasiSteady,
     SectionGeometry,
+    SectionKinematics,
+    SectionLoadModel,
+    SectionLoads,
     SectionState,
     StationAirfoils,
     section_kinematics,
@@ -46,6 +49,7 @@ from rotorelastic.aero import (
 )
 from rotorelastic.beam import Blade, BladeModel, assemble, discretize
 from rotorelastic.beam.derive import FIELDS
+from rotorelastic.beam.model import formed
 from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.frames import rotating_to_hub, undeformed_to_rotating
 from rotorelastic.inflow.drees import LinearInflow
@@ -162,7 +166,7 @@ class RotorModel:
     lock_number: float
     speed_of_sound: float
     elastic_axis: float
-    aero: object
+    aero: SectionLoadModel
     reference_pitch: float
     flap_inertia: float
     axial: NDArray[np.bool_] = field(repr=False)
@@ -184,6 +188,7 @@ class RotorModel:
 
     def section_geometry(self) -> SectionGeometry:
         """Chord, elastic axis and air density of the sections at the Gauss points."""
+        assert self.section_chord is not None and self.section_elastic_axis is not None
         return SectionGeometry(
             chord=self.section_chord,
             elastic_axis=self.section_elastic_axis,
@@ -216,7 +221,7 @@ def build_rotor(
     blades: int,
     chord: float,
     lock_number: float,
-    aero: object | None = None,
+    aero: SectionLoadModel | None = None,
     tip_mach: float = 0.65,
     elastic_axis: float = 0.25,
     n_modes: int = 6,
@@ -304,7 +309,7 @@ def build_rotor(
     system = assemble(
         model, steady.q, np.zeros_like(steady.q), np.zeros_like(steady.q), pitch=extra
     )
-    modal_mass = basis.T @ system.mass @ basis
+    modal_mass = basis.T @ formed(system.mass) @ basis
     scales = model.scales
     r_g = model.geometry[:, 0] * scales.length + blade.hub_length  # m
     m_g = np.array([blade.section_at(float(r)).mass.mass_per_length for r in r_g])
@@ -352,7 +357,7 @@ def build_rotor(
         reference_pitch=float(reference_pitch),
         flap_inertia=float(flap_inertia),
         axial=axial,
-        axial_lu=lu_factor(system.stiffness[np.ix_(axial, axial)]),
+        axial_lu=lu_factor(formed(system.stiffness)[np.ix_(axial, axial)]),
         section_chord=section_chord,
         section_elastic_axis=section_ea,
         aero_weight=aero_weight,
@@ -388,7 +393,7 @@ def _steady_with_pitch(model: BladeModel, pitch: float):
     q = base.q.copy()
     for _ in range(30):
         sys = assemble(model, q, pitch=pitch, rates=False)
-        step = np.linalg.solve(sys.stiffness, -sys.residual)
+        step = np.linalg.solve(formed(sys.stiffness), -sys.residual)
         q = q + step
         if np.abs(step).max() < 1e-12 * max(1.0, np.abs(q).max()):
             break
@@ -496,8 +501,8 @@ class AeroLoads:
     """Aerodynamic loads at the Gauss points for a batch of instants."""
 
     field_loads: NDArray[np.float64]  # (nq, ne, ng, 14), virtual-work densities
-    section: object  # SectionLoads, arrays (nq, ne, ng)
-    kinematics: object  # SectionKinematics
+    section: SectionLoads  # arrays (nq, ne, ng)
+    kinematics: SectionKinematics
 
 
 def aero_loads(
@@ -717,6 +722,7 @@ def root_loads(
     centripetal = np.cross(omega, np.cross(omega, position))
     inertial = -mass[..., 0:1] * (acc + coriolis + centripetal)
     weight = rotor.aero_weight
+    assert weight is not None  # set in __post_init__
     aero = loads.section.force_rotating * weight[..., None]
     xi = sec[..., :, 0]
     moment_density = (

@@ -259,7 +259,7 @@ def evaluate_state(rotor: RotorModel, aero: UnsteadyAero, controls: Controls, fl
         g_struct = assemble(rotor.beam, state.q, state.qd, zero, pitch=state.pitch,
                             tangents=False, rates=False).residual @ basis
     else:
-        g_struct = 0.0
+        g_struct = np.zeros(())
     load_lb = generalized_load(rotor.beam, fl) @ basis
     load_qs = generalized_load(rotor.beam, qs.field_loads) @ basis
     return UnsteadyEvaluation(

@@ -118,7 +118,7 @@ class BoxSection:
         unknown = set(walls) - set(WALL_NAMES)
         if unknown:
             raise InputError("walls", sorted(unknown), f"walls are {', '.join(WALL_NAMES)}")
-        return dataclasses.replace(self, **walls)
+        return dataclasses.replace(self, **walls)  # type: ignore[arg-type]
 
     @property
     def midline(self) -> tuple[float, float, float, float]:

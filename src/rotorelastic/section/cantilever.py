@@ -103,4 +103,4 @@ def _flexibility(section: SectionProperties) -> NDArray[np.float64]:
         flex = np.zeros((6, 6))
         flex[np.ix_(keep, keep)] = np.linalg.inv(k[np.ix_(keep, keep)])
         return flex
-    return np.linalg.inv(k)
+    return np.asarray(np.linalg.inv(k), dtype=np.float64)

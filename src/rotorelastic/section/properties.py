@@ -149,7 +149,7 @@ class SectionProperties:
         return cls(
             corrected_stiffness(uniform, k),
             shear_model,
-            tuple(float(x) for x in shear_correction),
+            (float(shear_correction[0]), float(shear_correction[1])),
             np.array(uniform, float),
             mass,
             nonuniform,
@@ -207,7 +207,7 @@ class SectionProperties:
             (BEND_FLAP, flap, "flap"),
             (BEND_LAG, lag, "lag"),
         ):
-            if not value > 0:
+            if value is None or not value > 0:
                 raise InputError(f"section.{name}", value, "must be positive")
             k[index, index] = value
         for (a, b), value in (couplings or {}).items():
@@ -274,7 +274,7 @@ class SectionProperties:
     @property
     def flexibility(self) -> NDArray[np.float64]:
         """Inverse of :attr:`stiffness` (compliance per unit length)."""
-        return np.linalg.inv(self.stiffness)
+        return np.asarray(np.linalg.inv(self.stiffness), dtype=np.float64)
 
     @property
     def classical_stiffness(self) -> NDArray[np.float64]:

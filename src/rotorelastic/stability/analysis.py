@@ -183,7 +183,8 @@ def _labels(system: PeriodicLinearSystem, by_mode: FloatArray, by_kind: FloatArr
         rows, cols = linear_sum_assignment(-by_mode[structural])
         for i, j in zip(rows, cols, strict=True):
             assigned[structural[i]] = ordinal[int(j)]
-    labels, kinds = [], []
+    labels: list[str] = []
+    kinds: list[ModeKind | None] = []
     seen: dict[str, int] = {}
     n_aero = 0
     for m in range(by_mode.shape[0]):

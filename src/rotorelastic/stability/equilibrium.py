@@ -24,6 +24,7 @@ in Engineering 2, 1996, 1-34.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -41,6 +42,9 @@ from rotorelastic.rotor import (
     root_loads,
 )
 from rotorelastic.rotor.jacobian import tangent_jacobian
+
+if TYPE_CHECKING:
+    from rotorelastic.stability.analysis import StabilityMethod, StabilityResult
 
 DEFAULT_MESH = TimeMesh(6, 4)
 """Six time elements of fourth order, as the seed paper."""
@@ -189,8 +193,8 @@ def moment_trim(
 def analyse(
     rotor: RotorModel,
     equilibrium: Equilibrium,
-    method: object = None,
-    reference: object = None,
+    method: StabilityMethod | None = None,
+    reference: StabilityResult | None = None,
     samples: int = 72,
 ):
     """Linearize about an equilibrium and find its modes (one stability point).

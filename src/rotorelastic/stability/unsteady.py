@@ -45,6 +45,7 @@ Numerical Analysis 49(4), 2011, 1715-1735.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -67,6 +68,9 @@ from rotorelastic.stability.linearize import (
     system_from_matrices,
     tangent_jacobian,
 )
+
+if TYPE_CHECKING:
+    from rotorelastic.stability.analysis import StabilityMethod, StabilityResult
 
 FloatArray = NDArray[np.float64]
 
@@ -297,7 +301,8 @@ def unsteady_option(rotor: RotorModel) -> UnsteadyAero:
 
 
 def analyse_unsteady(rotor: RotorModel, aero: UnsteadyAero, equilibrium: Equilibrium,
-                     method: object = None, reference: object = None, samples: int = 72):
+                     method: StabilityMethod | None = None,
+                     reference: StabilityResult | None = None, samples: int = 72):
     """One unsteady stability point about a (quasi-steady trimmed) equilibrium's controls.
 
     The blade response is re-solved with the aerodynamic states at the equilibrium's

@@ -117,7 +117,7 @@ def modes_point(params: Mapping[str, Any]) -> dict[str, float]:
     modes = rotating_modes(blade, n_modes=10, rotor_speed=speed)
     per_rev = fundamental_frequencies(modes)
     out = {f"{k}_per_rev": v for k, v in per_rev.items()}
-    hz = {}
+    hz: dict[str, float] = {}
     for kind, f in zip(modes.kinds, modes.frequency_hz, strict=True):
         hz.setdefault(f"{kind.value}_hz", float(f))
     out.update(hz)

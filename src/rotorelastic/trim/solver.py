@@ -51,6 +51,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -158,7 +159,7 @@ class TrimSettings:
     max_step: float = math.radians(4.0)
     max_collective: float = math.radians(25.0)
     azimuths: int = 24
-    inflow: object = field(default_factory=Drees)
+    inflow: Drees = field(default_factory=Drees)
 
 
 @dataclass(frozen=True, eq=False)
@@ -215,7 +216,9 @@ class TrimSolution:
 
     @property
     def inflow(self) -> LinearInflow:
-        return self.flight.inflow
+        inflow = self.flight.inflow
+        assert inflow is not None  # a trimmed flight always carries its inflow
+        return inflow
 
 
 @dataclass
@@ -233,8 +236,8 @@ class _Problem:
     def __init__(self, rotor: RotorModel, mu: float, target, settings: TrimSettings):
         self.rotor, self.mu, self.target, self.s = rotor, mu, target, settings
         self.weight = rotor.solidity * target.ct_sigma
-        self.nodal = None
-        self.factor = None
+        self.nodal: NDArray | None = None
+        self.factor: Any = None
         self.count = 0
 
     def flight(self, x: NDArray) -> Flight:
@@ -278,6 +281,7 @@ class _Problem:
             res = np.array([(c[2] - w) / w, (c[3] - t.roll_moment) / w,
                             (c[4] - t.pitch_moment) / w])
             return _Evaluation(res, resp, hub, flight, None)
+        assert flight.inflow is not None
         veh = vehicle_balance(self.target.vehicle, self.weight, self.mu, float(x[4]),
                               float(x[5]), float(x[3]), c[:3], c[3:],
                               flight.inflow.induced)
