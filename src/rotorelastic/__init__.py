@@ -7,6 +7,59 @@ The package is laid out in the order the computation flows::
 
 Physics modules work in SI units (section properties) or in the rotor's
 nondimensional system (beam and beyond); units are parsed once, in ``config``.
+
+The public API, one verb per stage (imported on first use, so that ``import
+rotorelastic`` stays light)::
+
+    case = load_case("rotor.yaml")                 # or load_case_data({...})
+    section = build_section(case)                  # stiffness, couplings, shear factors
+    blade = build_blade(case)                      # the beam, spanwise or uniform
+    modes = rotating_modes(blade)                  # rotating frequencies; fan_plot(...)
+    rotor = build_rotor_model(case)                # the rotor the solvers use
+    result = trim_rotor(rotor, mu, PropulsiveTrim(...))  # or WindTunnelTrim(ct_sigma)
+    points = advance_ratio_sweep(case, mus, [0.08])  # stability: StabilityPoint records
+    data = points_dataset(points)                  # xarray, CF units and long names
 """
 
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
 __version__ = "0.1.0"
+
+# name -> "module" or "module:attribute" (``trim_rotor``: the subpackage ``trim`` owns
+# the name ``trim``)
+_PUBLIC = {
+    "load_case": "rotorelastic.config",
+    "load_case_data": "rotorelastic.config",
+    "build_section": "rotorelastic.config",
+    "build_blade": "rotorelastic.config",
+    "build_rotor_model": "rotorelastic.config",
+    "rotating_modes": "rotorelastic.modes",
+    "fan_plot": "rotorelastic.modes",
+    "trim_rotor": "rotorelastic.trim:trim",
+    "PropulsiveTrim": "rotorelastic.trim",
+    "WindTunnelTrim": "rotorelastic.trim",
+    "TrimSettings": "rotorelastic.trim",
+    "trimmed_stability": "rotorelastic.stability",
+    "advance_ratio_sweep": "rotorelastic.study",
+    "points_dataset": "rotorelastic.study",
+    "StabilityPoint": "rotorelastic.study",
+    "run_sweep": "rotorelastic.study",
+    "InputError": "rotorelastic.errors",
+    "SolutionError": "rotorelastic.errors",
+}
+
+__all__ = ["__version__", *sorted(_PUBLIC)]
+
+
+def __getattr__(name: str) -> Any:
+    if name in _PUBLIC:
+        module, _, attr = _PUBLIC[name].partition(":")
+        return getattr(importlib.import_module(module), attr or name)
+    raise AttributeError(f"module 'rotorelastic' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(__all__)

@@ -49,10 +49,17 @@ def _enum(name: str, value: str, kind: type, allowed: str):
 def stability_rows(cfg: Any, mu: np.ndarray, ct_sigma: np.ndarray, aero: str,
                    shear: ShearModel | None, method: StabilityMethod,
                    trim_kind: str = "wind-tunnel", progress: bool = False) -> list[dict[str, Any]]:
-    """One row per (C_T/sigma, mu) condition (the JSON of docs/cli.md); ``progress``
-    shows a bar on stderr when there is more than one condition."""
-    with _progress(progress and len(mu) * len(ct_sigma) > 1, len(mu) * len(ct_sigma)) as tick:
-        return _stability_rows(cfg, mu, ct_sigma, aero, shear, method, trim_kind, tick)
+    """One row per (C_T/sigma, mu) condition (the JSON of docs/cli.md), by
+    :func:`rotorelastic.study.advance.advance_ratio_sweep`; ``progress`` shows a bar on
+    stderr when there is more than one condition."""
+    from rotorelastic.study.advance import advance_ratio_sweep
+
+    total = len(mu) * len(ct_sigma)
+    with _progress(progress and total > 1, total) as tick:
+        points = advance_ratio_sweep(cfg, [float(m) for m in mu], [float(c) for c in ct_sigma],
+                                     aero=aero, trim=trim_kind, method=method, shear=shear,
+                                     progress=tick)
+    return [p.to_dict() for p in points]
 
 
 @contextlib.contextmanager
@@ -66,88 +73,6 @@ def _progress(show: bool, total: int):
     with Progress(console=Console(stderr=True), transient=True) as bar:
         task = bar.add_task("stability points", total=total)
         yield lambda: bar.advance(task)
-
-
-def _stability_rows(cfg, mu, ct_sigma, aero, shear, method, trim_kind, tick):
-    from rotorelastic.stability.equilibrium import analyse, moment_trim
-    from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option
-    from rotorelastic.study.analyses import stability_rotor
-    if aero not in AERO_CHOICES:
-        raise InputError("--aero", aero, "must be quasi-steady or unsteady")
-    if trim_kind not in ("propulsive", "wind-tunnel"):
-        raise InputError("--trim", trim_kind, "must be propulsive or wind-tunnel")
-    if trim_kind == "propulsive" and aero == "unsteady":
-        raise InputError("--trim", trim_kind, "unsteady aerodynamics runs with --trim wind-tunnel "
-                         "(the propulsive trim uses quasi-steady loads)")
-    if trim_kind == "propulsive":
-        return _propulsive_rows(cfg, mu, ct_sigma, shear, method, tick)
-    if cfg.rotor is None:
-        raise InputError("rotor", "(missing)", "the case needs a rotor (or preset: model_rotor)")
-    rotor = stability_rotor(cfg, shear)
-    drag = cfg.vehicle.flat_plate_area if cfg.vehicle is not None else 0.0
-    rows = []
-    for cts in ct_sigma:
-        controls, reference = None, None
-        for m in mu:
-            eq = moment_trim(rotor, float(cts), float(m), drag, initial=controls)
-            if aero == "unsteady":
-                _, res, _ = analyse_unsteady(rotor, unsteady_option(rotor), eq, method,
-                                             reference)
-            else:
-                _, res = analyse(rotor, eq, method, reference)
-            controls, reference = eq.controls, res
-            rows.append(_row(m, cts, res, eq.flight.shaft_tilt, eq.controls))
-            tick()
-    return rows
-
-
-def _row(mu, ct_sigma, res, shaft_tilt: float, controls) -> dict[str, Any]:
-    """One JSON row: the condition, the lag mode, the trim and every mode."""
-    return {
-        "mu": float(mu),
-        "ct_sigma": float(ct_sigma),
-        "lag_damping_per_rev": res.lag_damping,
-        "lag_frequency_per_rev": res.lag_frequency,
-        "shaft_tilt_deg": float(np.rad2deg(shaft_tilt)),
-        "least_damped": {
-            "label": res.labels[res.least_damped],
-            "damping_per_rev": float(res.damping[res.least_damped]),
-            "frequency_per_rev": float(res.frequency[res.least_damped]),
-        },
-        "unstable_modes": list(res.unstable),
-        "controls_deg": {
-            "collective": float(np.rad2deg(controls.collective)),
-            "cosine": float(np.rad2deg(controls.cosine)),
-            "sine": float(np.rad2deg(controls.sine)),
-        },
-        "modes": [
-            {"label": lab, "damping_per_rev": float(d), "frequency_per_rev": float(f)}
-            for lab, d, f in zip(res.labels, res.damping, res.frequency, strict=True)
-        ],
-    }
-
-
-def _propulsive_rows(cfg, mu, ct_sigma, shear, method, tick) -> list[dict[str, Any]]:
-    """Rows about the propulsive trim of the case's helicopter (the seed's coupled trim)."""
-    from rotorelastic.config.vehicle import build_vehicle
-    from rotorelastic.stability.trimmed import trimmed_stability
-    from rotorelastic.study.analyses import stability_rotor
-    if cfg.vehicle is None:
-        raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
-    rotor = stability_rotor(cfg, shear)
-    vehicle = build_vehicle(cfg)
-    rows = []
-    for cts in ct_sigma:
-        reference, initial = None, None
-        for m in mu:
-            point = trimmed_stability(rotor, vehicle, float(cts), float(m), method,
-                                      reference=reference, initial=initial)
-            res, tr = point.result, point.trim
-            reference = res
-            initial = tr.variable_history[-1] if len(tr.variable_history) else None
-            rows.append(_row(m, cts, res, tr.shaft_tilt, tr.controls))
-            tick()
-    return rows
 
 
 @app.command()

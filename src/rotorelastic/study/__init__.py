@@ -1,1 +1,34 @@
-"""study stage of the rotorelastic pipeline (see docs/architecture.md)."""
+"""Study stage: stability over advance ratio and thrust, resumable sweeps, tailoring.
+
+Public API::
+
+    advance_ratio_sweep(case, mus, ct_sigmas, aero=, trim=, method=) -> [StabilityPoint]
+    points_dataset(points) -> xarray.Dataset (CF units, long names)
+    Grid(axes, fixed), Store(path), run_sweep(analysis, grid, store), collect(grid, store)
+    tailor(case, advance_ratios, ...) -> TailorResult
+"""
+
+from rotorelastic.study.advance import (
+    Aerodynamics,
+    StabilityPoint,
+    TrimKind,
+    advance_ratio_sweep,
+    points_dataset,
+)
+from rotorelastic.study.sweep import Grid, Store, SweepReport, collect, run_sweep
+from rotorelastic.study.tailor import TailorResult, tailor
+
+__all__ = [
+    "Aerodynamics",
+    "Grid",
+    "StabilityPoint",
+    "Store",
+    "SweepReport",
+    "TailorResult",
+    "TrimKind",
+    "advance_ratio_sweep",
+    "collect",
+    "points_dataset",
+    "run_sweep",
+    "tailor",
+]

@@ -1,0 +1,49 @@
+"""Walkthrough: case -> section -> modes -> trim -> stability -> sweep -> plot, with the
+public API alone (``import rotorelastic as re_``).
+
+Run:  python examples/walkthrough.py   (about a minute: a trim and four stability points)
+
+The script is run by the test suite (tests/unit/test_examples.py), so it stays true.
+"""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+import rotorelastic as rel  # noqa: E402
+
+# Case: the seed paper's model rotor with the baseline layup (any case file works:
+# rel.load_case("my_rotor.yaml")).
+case = rel.load_case_data({"preset": "model_rotor"})
+
+# Section: the 6x6 stiffness with its couplings, and the shear correction factors.
+section = rel.build_section(case).properties
+print(f"EI_flap = {section.stiffness[4, 4]:.2f} N m^2, k_h, k_v = "
+      f"{section.shear_correction[0]:.3f}, {section.shear_correction[1]:.3f}")
+
+# Modes: rotating frequencies about the centrifugal steady state.
+modes = rel.rotating_modes(rel.build_blade(case), n_modes=5)
+print(", ".join(f"{k.value} {f:.3f} /rev" for k, f in
+                zip(modes.kinds, modes.frequency_per_rev, strict=True)))
+
+# Trim: hover on a balance to the case's thrust.
+rotor = rel.build_rotor_model(case)
+hover = rel.trim_rotor(rotor, 0.0, rel.WindTunnelTrim(ct_sigma=case.flight.ct_sigma))
+print(f"hover: C_T/sigma = {hover.hub.coefficients[2] / rotor.solidity:.4f}, "
+      f"collective {hover.controls.collective * 57.2958:.2f} deg")
+
+# Stability and a sweep: the propulsively trimmed helicopter over advance ratio.
+points = rel.advance_ratio_sweep(case, [0.0, 0.1, 0.2, 0.3], [0.08])
+for p in points:
+    print(f"mu = {p.mu:.2f}: lag damping {p.lag_damping:+.4f} /rev at C_T/sigma = "
+          f"{p.ct_sigma:.2f}; least damped {p.labels[p.least_damped]}")
+data = rel.points_dataset(points)
+print(data["lag_damping"].attrs["units"], data["lag_damping"].attrs["long_name"])
+
+# Plot: lag damping against advance ratio.
+fig, ax = plt.subplots()
+ax.plot(data["mu"], data["lag_damping"], marker="o")
+ax.set_xlabel("advance ratio mu")
+ax.set_ylabel("lag damping (1/rev)")
+plt.close(fig)

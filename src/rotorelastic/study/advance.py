@@ -1,0 +1,253 @@
+"""Stability against advance ratio and thrust: the library behind ``rotorelastic
+stability``.
+
+:func:`advance_ratio_sweep` runs one stability point per (C_T/sigma, mu) condition,
+tracking the modes from one advance ratio to the next (each point starts from the
+previous trim and pairs its modes with the previous point's), and returns frozen
+:class:`StabilityPoint` records; :func:`points_dataset` turns them into an xarray
+Dataset with CF ``units`` and ``long_name`` on every variable.
+
+Trims: ``"propulsive"`` (the case's helicopter in level flight, quasi-steady loads) or
+``"wind-tunnel"`` (thrust and zero hub moments at a shaft tilt balancing the fuselage
+drag), the one the unsteady (Leishman–Beddoes) analysis runs about.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from rotorelastic.config.schema import Case
+from rotorelastic.errors import InputError
+from rotorelastic.section import ShearModel
+from rotorelastic.stability.analysis import StabilityMethod, StabilityResult
+
+
+class Aerodynamics(enum.Enum):
+    """Section aerodynamics of a stability point."""
+
+    QUASI_STEADY = "quasi-steady"
+    UNSTEADY = "unsteady"
+
+
+class TrimKind(enum.Enum):
+    """How the rotor is trimmed before its stability is analysed."""
+
+    PROPULSIVE = "propulsive"
+    WIND_TUNNEL = "wind-tunnel"
+
+
+@dataclass(frozen=True)
+class StabilityPoint:
+    """The modes of the rotor at one flight condition (per rev; damping > 0 is stable)."""
+
+    mu: float
+    ct_sigma: float
+    method: StabilityMethod
+    aero: Aerodynamics
+    trim: TrimKind
+    labels: tuple[str, ...]
+    damping: tuple[float, ...]
+    frequency: tuple[float, ...]
+    shaft_tilt: float  # rad, forward positive
+    collective: float  # rad, at 0.75 R
+    cyclic_cosine: float  # rad
+    cyclic_sine: float  # rad
+
+    @classmethod
+    def of(cls, mu: float, ct_sigma: float, method: StabilityMethod, aero: Aerodynamics,
+           trim: TrimKind, result: StabilityResult, shaft_tilt: float, controls) -> StabilityPoint:
+        return cls(float(mu), float(ct_sigma), method, aero, trim, tuple(result.labels),
+                   tuple(float(d) for d in result.damping),
+                   tuple(float(f) for f in result.frequency), float(shaft_tilt),
+                   float(controls.collective), float(controls.cosine), float(controls.sine))
+
+    def _index(self, label: str) -> int:
+        idx = [i for i, lab in enumerate(self.labels) if lab == label]
+        if not idx:
+            raise InputError("mode", label, f"modes present: {', '.join(self.labels)}")
+        return min(idx, key=lambda i: self.damping[i])
+
+    @property
+    def lag_damping(self) -> float:
+        return self.damping[self._index("lag 1")]
+
+    @property
+    def lag_frequency(self) -> float:
+        return self.frequency[self._index("lag 1")]
+
+    @property
+    def least_damped(self) -> int:
+        return int(np.argmin(self.damping))
+
+    @property
+    def unstable(self) -> tuple[str, ...]:
+        return tuple(lab for lab, d in zip(self.labels, self.damping, strict=True) if d < 0)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON record of ``rotorelastic stability --json`` (docs/cli.md)."""
+        low = self.least_damped
+        return {
+            "mu": self.mu,
+            "ct_sigma": self.ct_sigma,
+            "lag_damping_per_rev": self.lag_damping,
+            "lag_frequency_per_rev": self.lag_frequency,
+            "shaft_tilt_deg": float(np.rad2deg(self.shaft_tilt)),
+            "least_damped": {"label": self.labels[low], "damping_per_rev": self.damping[low],
+                             "frequency_per_rev": self.frequency[low]},
+            "unstable_modes": list(self.unstable),
+            "controls_deg": {"collective": float(np.rad2deg(self.collective)),
+                             "cosine": float(np.rad2deg(self.cyclic_cosine)),
+                             "sine": float(np.rad2deg(self.cyclic_sine))},
+            "modes": [{"label": lab, "damping_per_rev": d, "frequency_per_rev": f}
+                      for lab, d, f in zip(self.labels, self.damping, self.frequency,
+                                           strict=True)],
+        }
+
+    def to_xarray(self) -> xr.Dataset:
+        """The point as a Dataset over its modes."""
+        return points_dataset([self])
+
+
+def advance_ratio_sweep(
+    case: Case,
+    mu: Sequence[float],
+    ct_sigma: Sequence[float],
+    *,
+    aero: Aerodynamics | str = Aerodynamics.QUASI_STEADY,
+    trim: TrimKind | str | None = None,
+    method: StabilityMethod | str = StabilityMethod.FLOQUET,
+    shear: ShearModel | None = None,
+    progress: Callable[[], None] | None = None,
+) -> list[StabilityPoint]:
+    """Stability points over ``ct_sigma`` x ``mu`` (mu fastest), modes tracked along mu.
+
+    ``trim`` defaults to propulsive with quasi-steady and wind-tunnel with unsteady
+    aerodynamics; ``progress()`` is called after each point.
+    """
+    aero = _choice(Aerodynamics, aero, "aero")
+    method = _choice(StabilityMethod, method, "method")
+    trim = _choice(TrimKind, trim, "trim") if trim is not None else (
+        TrimKind.WIND_TUNNEL if aero is Aerodynamics.UNSTEADY else TrimKind.PROPULSIVE)
+    if trim is TrimKind.PROPULSIVE and aero is Aerodynamics.UNSTEADY:
+        raise InputError("--trim", trim.value, "unsteady aerodynamics runs with --trim "
+                         "wind-tunnel (the propulsive trim uses quasi-steady loads)")
+    if case.rotor is None:
+        raise InputError("rotor", "(missing)", "the case needs a rotor (or preset: model_rotor)")
+    tick = progress or (lambda: None)
+    if trim is TrimKind.PROPULSIVE:
+        return _propulsive(case, mu, ct_sigma, shear, method, tick)
+    return _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick)
+
+
+def _choice(kind, value, name: str):
+    if isinstance(value, kind):
+        return value
+    try:
+        return kind(value)
+    except ValueError:
+        allowed = ", ".join(k.value for k in kind)
+        raise InputError(f"--{name}", value, f"must be one of {allowed}") from None
+
+
+def _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick) -> list[StabilityPoint]:
+    from rotorelastic.stability.equilibrium import analyse, moment_trim
+    from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option
+    from rotorelastic.study.analyses import stability_rotor
+
+    rotor = stability_rotor(case, shear)
+    drag = case.vehicle.flat_plate_area if case.vehicle is not None else 0.0
+    points = []
+    for cts in ct_sigma:
+        controls, reference = None, None
+        for m in mu:
+            eq = moment_trim(rotor, float(cts), float(m), drag, initial=controls)
+            if aero is Aerodynamics.UNSTEADY:
+                _, res, _ = analyse_unsteady(rotor, unsteady_option(rotor), eq, method,
+                                             reference)
+            else:
+                _, res = analyse(rotor, eq, method, reference)
+            controls, reference = eq.controls, res
+            points.append(StabilityPoint.of(m, cts, method, aero, TrimKind.WIND_TUNNEL, res,
+                                            eq.flight.shaft_tilt, eq.controls))
+            tick()
+    return points
+
+
+def _propulsive(case, mu, ct_sigma, shear, method, tick) -> list[StabilityPoint]:
+    from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.stability.trimmed import trimmed_stability
+    from rotorelastic.study.analyses import stability_rotor
+
+    if case.vehicle is None:
+        raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
+    rotor = stability_rotor(case, shear)
+    vehicle = build_vehicle(case)
+    points = []
+    for cts in ct_sigma:
+        reference, initial = None, None
+        for m in mu:
+            point = trimmed_stability(rotor, vehicle, float(cts), float(m), method,
+                                      reference=reference, initial=initial)
+            res, tr = point.result, point.trim
+            reference = res
+            initial = tr.variable_history[-1] if len(tr.variable_history) else None
+            points.append(StabilityPoint.of(m, cts, method, Aerodynamics.QUASI_STEADY,
+                                            TrimKind.PROPULSIVE, res, tr.shaft_tilt,
+                                            tr.controls))
+            tick()
+    return points
+
+
+def points_dataset(points: Sequence[StabilityPoint]) -> xr.Dataset:
+    """Stability points as a Dataset over (point, mode), with CF units and long names.
+
+    Modes are in each point's order (labels differ between points where modes cross);
+    ``label`` holds them.
+    """
+    if not points:
+        raise InputError("points", "[]", "at least one stability point")
+    n = max(len(p.labels) for p in points)
+
+    def padded(values, fill):
+        out = np.full((len(points), n), fill, dtype=object if isinstance(fill, str) else float)
+        for i, p in enumerate(points):
+            out[i, : len(values(p))] = values(p)
+        return out
+
+    def var(dims, data, units, long_name):
+        return (dims, data, {"units": units, "long_name": long_name})
+
+    ds = xr.Dataset(
+        {
+            "mu": var("point", [p.mu for p in points], "1", "advance ratio V/(Omega R)"),
+            "ct_sigma": var("point", [p.ct_sigma for p in points], "1",
+                            "thrust coefficient over solidity C_T/sigma"),
+            "lag_damping": var("point", [p.lag_damping for p in points], "1/rev",
+                               "damping of the fundamental lag mode, -Re(eta) (> 0 stable)"),
+            "lag_frequency": var("point", [p.lag_frequency for p in points], "1/rev",
+                                 "frequency of the fundamental lag mode"),
+            "shaft_tilt": var("point", np.rad2deg([p.shaft_tilt for p in points]), "degree",
+                              "shaft tilt, forward positive"),
+            "collective": var("point", np.rad2deg([p.collective for p in points]), "degree",
+                              "collective pitch at 0.75 R"),
+            "cyclic_cosine": var("point", np.rad2deg([p.cyclic_cosine for p in points]),
+                                 "degree", "lateral cyclic theta_1c"),
+            "cyclic_sine": var("point", np.rad2deg([p.cyclic_sine for p in points]), "degree",
+                               "longitudinal cyclic theta_1s"),
+            "damping": var(("point", "mode"), padded(lambda p: p.damping, np.nan), "1/rev",
+                           "modal damping, -Re(eta) (> 0 stable)"),
+            "frequency": var(("point", "mode"), padded(lambda p: p.frequency, np.nan), "1/rev",
+                             "modal frequency, Im(eta)"),
+            "label": var(("point", "mode"), padded(lambda p: p.labels, "").astype(str), "1",
+                         "mode label (dominant basis mode by eigenvector participation)"),
+        },
+        attrs={"method": points[0].method.value, "aero": points[0].aero.value,
+               "trim": points[0].trim.value, "Conventions": "CF-1.10"},
+    )
+    return ds
