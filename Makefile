@@ -17,7 +17,7 @@ run: $(STAMP)
 	$(BIN)/rotorelastic reproduce --out out
 
 test: $(STAMP)
-	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/ruff check src tests benchmarks examples
 	$(BIN)/python -m mypy
 	$(BIN)/python -m pytest
 	$(BIN)/lint-imports
@@ -27,7 +27,7 @@ test-fast: $(STAMP)
 	$(BIN)/python -m pytest tests/unit -m "not slow" -q
 
 lint: $(STAMP)
-	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/ruff check src tests benchmarks examples
 
 bench: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 \

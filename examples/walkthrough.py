@@ -9,9 +9,9 @@ The script is run by the test suite (tests/unit/test_examples.py), so it stays t
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt
 
-import rotorelastic as rel  # noqa: E402
+import rotorelastic as rel
 
 # Case: the seed paper's model rotor with the baseline layup (any case file works:
 # rel.load_case("my_rotor.yaml")).
