@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import enum
 import math
 import os
 import tempfile
@@ -11,6 +12,46 @@ from pathlib import Path
 import numpy as np
 
 from rotorelastic.errors import InputError
+
+# Choices of the options: shown in ``--help`` and checked by the parser (exit 2). They are
+# StrEnums, so the commands use them as the strings they are.
+
+
+class ShearChoice(enum.StrEnum):
+    """Shear model of the sections."""
+
+    KIM = "kim"
+    UNITY = "unity"
+    NONE = "none"
+
+
+class AeroChoice(enum.StrEnum):
+    """Section aerodynamics."""
+
+    QUASI_STEADY = "quasi-steady"
+    UNSTEADY = "unsteady"
+
+
+class MethodChoice(enum.StrEnum):
+    """Stability method."""
+
+    FLOQUET = "floquet"
+    CONSTANT = "constant"
+
+
+class TrimChoice(enum.StrEnum):
+    """Trim before the stability analysis."""
+
+    PROPULSIVE = "propulsive"
+    WIND_TUNNEL = "wind-tunnel"
+
+
+class PatternChoice(enum.StrEnum):
+    """Signs of the tailored outer plies on the four walls."""
+
+    SYMMETRIC = "symmetric"
+    ANTISYMMETRIC = "antisymmetric"
+
 
 MAX_RANGE_POINTS = 1000
 PLOT_SUFFIXES = (".png", ".pdf", ".svg")

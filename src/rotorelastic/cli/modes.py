@@ -15,6 +15,7 @@ from rich.table import Table
 from rotorelastic.cli import app
 from rotorelastic.cli._options import (
     PLOT_SUFFIXES,
+    ShearChoice,
     check_finite,
     output_path,
     parse_range,
@@ -27,8 +28,9 @@ if TYPE_CHECKING:
     from rotorelastic.section import ShearModel
 
 
-def _shear(value: str | None) -> ShearModel | None:
+def _shear(choice: ShearChoice | str | None) -> ShearModel | None:
     from rotorelastic.section import ShearModel
+    value = None if choice is None else str(choice)
     if value is None:
         return None
     try:
@@ -88,7 +90,8 @@ def modes(
     ] = None,
     n_modes: Annotated[int, typer.Option("--modes", help="Number of modes")] = 8,
     elements: Annotated[int, typer.Option(help="Beam elements")] = 6,
-    shear: Annotated[str | None, typer.Option(help="kim, unity or none")] = None,
+    shear: Annotated[ShearChoice | None,
+                     typer.Option(help="Shear model (default: the case's)")] = None,
     coriolis: Annotated[
         bool, typer.Option("--coriolis", help="Keep the Coriolis coupling (complex modes)")
     ] = False,
@@ -161,7 +164,8 @@ def fanplot(
     rpm: Annotated[str, typer.Option(help="START:STOP:STEP in rpm")] = "0:800:25",
     n_modes: Annotated[int, typer.Option("--modes", help="Number of modes")] = 8,
     elements: Annotated[int, typer.Option(help="Beam elements")] = 6,
-    shear: Annotated[str | None, typer.Option(help="kim, unity or none")] = None,
+    shear: Annotated[ShearChoice | None,
+                     typer.Option(help="Shear model (default: the case's)")] = None,
     plot: Annotated[Path | None, typer.Option(help="Draw the fan plot (PNG)")] = None,
     coriolis: Annotated[
         bool, typer.Option("--coriolis", help="Keep the Coriolis coupling (complex modes)")

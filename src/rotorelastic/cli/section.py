@@ -12,7 +12,12 @@ from rich.console import Console
 from rich.table import Table
 
 from rotorelastic.cli import app
-from rotorelastic.cli._options import PLOT_SUFFIXES, output_path, write_atomically
+from rotorelastic.cli._options import (
+    PLOT_SUFFIXES,
+    ShearChoice,
+    output_path,
+    write_atomically,
+)
 from rotorelastic.errors import InputError
 
 if TYPE_CHECKING:
@@ -125,7 +130,7 @@ def section(
     case: Annotated[Path, typer.Argument(help="Case file (YAML)")],
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
     shear: Annotated[
-        str | None, typer.Option(help="Shear model: kim, unity or none (default: the case's)")
+        ShearChoice | None, typer.Option(help="Shear model (default: the case's)")
     ] = None,
     plot: Annotated[
         Path | None,

@@ -15,6 +15,10 @@ from rich.table import Table
 from rotorelastic.cli import app
 from rotorelastic.cli._options import (
     PLOT_SUFFIXES,
+    AeroChoice,
+    MethodChoice,
+    ShearChoice,
+    TrimChoice,
     check_finite,
     output_path,
     parse_range,
@@ -81,12 +85,15 @@ def stability(
     mu: Annotated[str, typer.Option(help="Advance ratios, START:STOP:STEP or one value")] = "0",
     ct_sigma: Annotated[str | None, typer.Option(
         "--ct-sigma", help="C_T/sigma, START:STOP:STEP or one value (default: case)")] = None,
-    aero: Annotated[str, typer.Option(help="quasi-steady or unsteady")] = "quasi-steady",
-    shear: Annotated[str | None, typer.Option(help="kim, unity or none")] = None,
-    method: Annotated[str, typer.Option(help="floquet or constant")] = "floquet",
+    aero: Annotated[AeroChoice, typer.Option(help="Section aerodynamics")] = (
+        AeroChoice.QUASI_STEADY),
+    shear: Annotated[ShearChoice | None, typer.Option(help="Shear model (default: the case's)")
+                     ] = None,
+    method: Annotated[MethodChoice, typer.Option(help="Floquet or constant coefficients")] = (
+        MethodChoice.FLOQUET),
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
     plot: Annotated[Path | None, typer.Option(help="Lag damping against mu (PNG)")] = None,
-    trim_kind: Annotated[str | None, typer.Option(
+    trim_kind: Annotated[TrimChoice | None, typer.Option(
         "--trim", help="propulsive (free flight, the default with quasi-steady aero) or "
         "wind-tunnel (moment trim; the default with unsteady aero)")] = None,
 ) -> None:
@@ -107,10 +114,10 @@ def stability(
     how = _enum("--method", method, StabilityMethod, "floquet, constant")
     trim_note = ""
     if trim_kind is None:
-        trim_kind = "wind-tunnel" if aero == "unsteady" else "propulsive"
+        trim_kind = TrimChoice.WIND_TUNNEL if aero == "unsteady" else TrimChoice.PROPULSIVE
         if aero == "unsteady":
             trim_note = " (the default with unsteady aerodynamics)"
-    rows = stability_rows(cfg, mus, cts, aero, shear_model, how, trim_kind,
+    rows = stability_rows(cfg, mus, cts, aero, shear_model, how, str(trim_kind),
                           progress=not json_out)
     check_finite(rows, "stability")
     if plot is not None:

@@ -10,6 +10,7 @@ from typing import Annotated, Any
 import typer
 
 from rotorelastic.cli import app
+from rotorelastic.cli._options import PatternChoice
 from rotorelastic.cli.stability import _enum, _range
 from rotorelastic.errors import InputError
 
@@ -26,8 +27,8 @@ def _design(d) -> dict[str, Any]:
 def tailor(
     case: Annotated[Path, typer.Argument(help="Case file (YAML) with a box section and vehicle")],
     mu: Annotated[str, typer.Option(help="Advance ratios, START:STOP:STEP")] = "0.1:0.4:0.15",
-    pattern: Annotated[str, typer.Option(help="symmetric or antisymmetric wall signs")] = (
-        "symmetric"),
+    pattern: Annotated[PatternChoice, typer.Option(help="Signs of the outer plies")] = (
+        PatternChoice.SYMMETRIC),
     torsion_min: Annotated[float, typer.Option(
         help="Smallest rotating torsion frequency, per rev")] = 4.5,
     start: Annotated[str, typer.Option(help="Starting SIDE,TOP_BOTTOM angles, deg")] = "-30,0",
