@@ -5,7 +5,8 @@ Public API::
 
     trimmed_stability(rotor, vehicle, ct_sigma, mu, method) -> TrimmedStability
     stability(system, method, reference) -> StabilityResult
-    linearize(rotor, controls, flight, response) -> PeriodicLinearSystem
+    linearize.linearize(rotor, controls, flight, response) -> PeriodicLinearSystem
+    (the submodule keeps its name; the function is not re-exported here)
     floquet_stability(system), constant_coefficient_stability(system)
     StabilityMethod (floquet, constant), StabilityResult (labels, damping, frequency,
     least_damped, unstable)
@@ -18,7 +19,7 @@ from rotorelastic.stability.analysis import (
     floquet_stability,
     stability,
 )
-from rotorelastic.stability.linearize import PeriodicLinearSystem, linearize, select_modes
+from rotorelastic.stability.linearize import PeriodicLinearSystem, select_modes
 from rotorelastic.stability.trimmed import TrimmedStability, trimmed_stability
 
 __all__ = [
@@ -28,7 +29,6 @@ __all__ = [
     "TrimmedStability",
     "constant_coefficient_stability",
     "floquet_stability",
-    "linearize",
     "select_modes",
     "stability",
     "trimmed_stability",

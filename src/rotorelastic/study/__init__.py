@@ -5,7 +5,7 @@ Public API::
     advance_ratio_sweep(case, mus, ct_sigmas, aero=, trim=, method=) -> [StabilityPoint]
     points_dataset(points) -> xarray.Dataset (CF units, long names)
     Grid(axes, fixed), Store(path), run_sweep(analysis, grid, store), collect(grid, store)
-    tailor(case, advance_ratios, ...) -> TailorResult
+    tailor.tailor(case, advance_ratios, ...) -> TailorResult (the submodule keeps its name)
 """
 
 from rotorelastic.study.advance import (
@@ -16,7 +16,7 @@ from rotorelastic.study.advance import (
     points_dataset,
 )
 from rotorelastic.study.sweep import Grid, Store, SweepReport, collect, run_sweep
-from rotorelastic.study.tailor import TailorResult, tailor
+from rotorelastic.study.tailor import TailorResult
 
 __all__ = [
     "Aerodynamics",
@@ -30,5 +30,4 @@ __all__ = [
     "collect",
     "points_dataset",
     "run_sweep",
-    "tailor",
 ]
