@@ -33,7 +33,9 @@ from typing import Final
 import numpy as np
 from numpy.typing import NDArray
 
+from rotorelastic import numerics
 from rotorelastic.beam.derive import FIELDS
+from rotorelastic.numerics import lagrange_basis
 
 NODE_DOFS: Final[tuple[str, ...]] = ("u", "vb", "vb_x", "wb", "wb_x", "phi", "vs", "ws")
 """DOF carried by each end node (shared between neighbouring elements)."""
@@ -58,27 +60,6 @@ N_ELEMENT_DOFS: Final[int] = len(ELEMENT_DOFS)
 SHEAR_FIELDS: Final[tuple[str, str]] = ("vs", "ws")
 
 _F = {name: i for i, name in enumerate(FIELDS)}
-
-
-def _lagrange(nodes: NDArray, xi: NDArray) -> tuple[NDArray, NDArray]:
-    """Lagrange basis on ``nodes`` and its xi-derivative at points ``xi``: (n_xi, n_nodes)."""
-    n = len(nodes)
-    val = np.ones((len(xi), n))
-    der = np.zeros((len(xi), n))
-    for a in range(n):
-        others = [nodes[b] for b in range(n) if b != a]
-        denom = np.prod([nodes[a] - o for o in others])
-        for o in others:
-            val[:, a] *= xi - o
-        for skip in range(n - 1):
-            term = np.ones(len(xi))
-            for b, o in enumerate(others):
-                if b != skip:
-                    term *= xi - o
-            der[:, a] += term
-        val[:, a] /= denom
-        der[:, a] /= denom
-    return val, der
 
 
 def _hermite(xi: NDArray, h: float) -> tuple[NDArray, NDArray, NDArray]:
@@ -130,8 +111,8 @@ def field_matrix(xi: NDArray[np.float64], h: float) -> NDArray[np.float64]:
     for k, (name, pos) in enumerate(ELEMENT_DOFS):
         index[(name, pos)] = k
     cubic_nodes = np.array([0.0, 1 / 3, 2 / 3, 1.0])
-    l3, d3 = _lagrange(cubic_nodes, xi)
-    l2, d2 = _lagrange(np.array([0.0, 0.5, 1.0]), xi)
+    l3, d3 = lagrange_basis(cubic_nodes, xi)
+    l2, d2 = lagrange_basis(np.array([0.0, 0.5, 1.0]), xi)
     for name, nodes, val, der in (
         ("u", cubic_nodes, l3, d3),
         ("vs", cubic_nodes, l3, d3),
@@ -157,6 +138,5 @@ def field_matrix(xi: NDArray[np.float64], h: float) -> NDArray[np.float64]:
 
 
 def gauss_legendre(n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Gauss–Legendre points and weights on [0, 1]."""
-    x, w = np.polynomial.legendre.leggauss(n)
-    return (x + 1) / 2, w / 2
+    """Gauss–Legendre points and weights on [0, 1] (the element's xi)."""
+    return numerics.gauss_legendre(n, 0.0, 1.0)

@@ -30,6 +30,7 @@ from numpy.typing import NDArray
 from scipy.linalg import lu_factor, lu_solve
 
 from rotorelastic.errors import InputError, SolutionError
+from rotorelastic.numerics import gauss_legendre, lagrange_basis, lagrange_second, lobatto_nodes
 
 Force = Callable[[NDArray, NDArray, NDArray], NDArray]
 """g(psi (nq,), q (nq, n), qd (nq, n)) -> (nq, n)."""
@@ -69,7 +70,7 @@ class TimeMesh:
 
     def node_times(self) -> NDArray[np.float64]:
         """Times of the independent nodes (the last node of the period is the first)."""
-        local = _lobatto_nodes(self.order)
+        local = lobatto_nodes(self.order)
         h = self.period / self.elements
         return np.concatenate([e * h + h * (local[:-1] + 1) / 2 for e in range(self.elements)])
 
@@ -105,7 +106,7 @@ class PeriodicSolution:
         t = np.mod(psi, period)
         e = np.minimum((t // h).astype(int), ne - 1)
         xi = 2 * (t - e * h) / h - 1
-        n, dn = _lagrange_basis(_lobatto_nodes(p), xi)  # (npts, p+1)
+        n, dn = lagrange_basis(lobatto_nodes(p), xi)  # (npts, p+1)
         idx = (e[:, None] * p + np.arange(p + 1)[None, :]) % (ne * p)
         vals = self.nodal[idx]  # (npts, p+1, n)
         q = np.einsum("ij,ijk->ik", n, vals)
@@ -121,44 +122,9 @@ class PeriodicSolution:
         t = np.mod(psi, period)
         e = np.minimum((t // h).astype(int), ne - 1)
         xi = 2 * (t - e * h) / h - 1
-        d2n = _lagrange_second(_lobatto_nodes(p), xi)
+        d2n = lagrange_second(lobatto_nodes(p), xi)
         idx = (e[:, None] * p + np.arange(p + 1)[None, :]) % (ne * p)
         return np.einsum("ij,ijk->ik", d2n, self.nodal[idx]) * (2 / h) ** 2
-
-
-def _lobatto_nodes(p: int) -> NDArray[np.float64]:
-    """Gauss–Lobatto–Legendre nodes on [-1, 1] (p + 1 of them)."""
-    if p == 1:
-        return np.array([-1.0, 1.0])
-    inner = np.polynomial.legendre.Legendre.basis(p).deriv().roots()
-    return np.concatenate([[-1.0], np.sort(inner.real), [1.0]])
-
-
-def _lagrange_basis(nodes: NDArray, x: NDArray) -> tuple[NDArray, NDArray]:
-    """Lagrange basis through ``nodes`` and its derivative at points ``x``."""
-    x = np.atleast_1d(x)
-    m = len(nodes)
-    n = np.ones((x.size, m))
-    dn = np.zeros((x.size, m))
-    for i in range(m):
-        others = np.delete(nodes, i)
-        denom = np.prod(nodes[i] - others)
-        diff = x[:, None] - others[None, :]
-        n[:, i] = np.prod(diff, axis=1) / denom
-        for j in range(m - 1):
-            dn[:, i] += np.prod(np.delete(diff, j, axis=1), axis=1) / denom
-    return n, dn
-
-
-def _lagrange_second(nodes: NDArray, x: NDArray) -> NDArray:
-    """Second derivatives of the Lagrange basis through ``nodes`` at points ``x``."""
-    m = len(nodes)
-    coeffs = np.linalg.solve(np.vander(nodes, m, increasing=True), np.eye(m))  # (m, m)
-    out = np.empty((np.size(x), m))
-    for i in range(m):
-        d2 = np.polynomial.polynomial.polyder(coeffs[:, i], 2)
-        out[:, i] = np.polynomial.polynomial.polyval(np.atleast_1d(x), d2)
-    return out
 
 
 def _central_jacobian(force: Force, eps: float = 1e-7) -> ForceJacobian:
@@ -238,9 +204,9 @@ def periodic_response(
     n = mass.shape[0]
     p, ne, period = mesh.order, mesh.elements, mesh.period
     h = period / ne
-    nodes = _lobatto_nodes(p)
-    xg, wg = np.polynomial.legendre.leggauss(p + 2)
-    shape, dshape = _lagrange_basis(nodes, xg)  # (ng, p+1)
+    nodes = lobatto_nodes(p)
+    xg, wg = gauss_legendre(p + 2)
+    shape, dshape = lagrange_basis(nodes, xg)  # (ng, p+1)
     dshape = dshape * 2 / h
     weights = wg * h / 2
     jac = jacobian if jacobian is not None else _central_jacobian(force)

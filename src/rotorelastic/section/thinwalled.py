@@ -55,9 +55,10 @@ from rotorelastic.frames import (
     SHEAR_CHORD,
     SHEAR_FLAP,
 )
+from rotorelastic.numerics import gauss_legendre, lagrange_basis
 
 _ORDER = 3  # cubic Lagrange warping along each element
-_GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(5)
+_GAUSS_X, _GAUSS_W = gauss_legendre(5)
 
 
 @dataclass(frozen=True)
@@ -116,21 +117,9 @@ class ContourStiffness:
     constraint_residual: float
 
 
-def _lagrange(xi: float) -> tuple[NDArray, NDArray]:
-    """Cubic Lagrange shape functions on [-1, 1] with equally spaced nodes, and d/dxi."""
-    nodes = np.linspace(-1.0, 1.0, _ORDER + 1)
-    n = np.ones(_ORDER + 1)
-    dn = np.zeros(_ORDER + 1)
-    for i, xi_i in enumerate(nodes):
-        others = np.delete(nodes, i)
-        denom = np.prod(xi_i - others)
-        n[i] = np.prod(xi - others) / denom
-        dn[i] = sum(np.prod(xi - np.delete(others, j)) for j in range(len(others))) / denom
-    return n, dn
-
-
-_SHAPES = np.array([_lagrange(x)[0] for x in _GAUSS_X])
-_SHAPE_DERIVATIVES = np.array([_lagrange(x)[1] for x in _GAUSS_X])
+# cubic Lagrange shape functions on [-1, 1] (equally spaced nodes) and d/dxi at the
+# Gauss points
+_SHAPES, _SHAPE_DERIVATIVES = lagrange_basis(np.linspace(-1.0, 1.0, _ORDER + 1), _GAUSS_X)
 
 
 def contour_stiffness(
