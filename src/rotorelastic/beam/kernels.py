@@ -138,38 +138,32 @@ def _shaped(shape: tuple[int, ...], outs):
             jfdd.reshape((*shape, n, n)), strain.reshape(shape), kinetic.reshape(shape))
 
 
+def _run(kernel_name: str, fallback, jacobians: bool, *inputs: NDArray):
+    """``fallback(*inputs)`` through the compiled kernel ``kernel_name`` where it is
+    available (inputs broadcast against each other, the last axis their entries)."""
+    shape = np.broadcast_shapes(*(a.shape[:-1] for a in inputs))
+    kernel = compiled(kernel_name, _count(shape))
+    if kernel is None:
+        return fallback(*inputs)
+    outs = _outputs(shape, jacobians)
+    kernel(*(_flat(shape, a) for a in inputs), *outs)
+    return _shaped(shape, outs)
+
+
 def density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: NDArray,
             geometry: NDArray):
     """``_generated.density`` through the compiled kernel where it is available."""
-    shape = np.broadcast_shapes(f.shape[:-1], fd.shape[:-1], fdd.shape[:-1], k.shape[:-1],
-                                mass.shape[:-1], geometry.shape[:-1])
-    kernel = compiled("density_points", _count(shape))
-    if kernel is None:
-        return _generated.density(f, fd, fdd, k, mass, geometry)
-    outs = _outputs(shape, True)
-    kernel(*(_flat(shape, a) for a in (f, fd, fdd, k, mass, geometry)), *outs)
-    return _shaped(shape, outs)
+    return _run("density_points", _generated.density, True, f, fd, fdd, k, mass, geometry)
 
 
 def density_at_rest(f: NDArray, k: NDArray, mass: NDArray, geometry: NDArray):
     """``_generated.density_at_rest`` through the compiled kernel where it is available."""
-    shape = np.broadcast_shapes(f.shape[:-1], k.shape[:-1], mass.shape[:-1], geometry.shape[:-1])
-    kernel = compiled("density_at_rest_points", _count(shape))
-    if kernel is None:
-        return _generated.density_at_rest(f, k, mass, geometry)
-    outs = _outputs(shape, True)
-    kernel(*(_flat(shape, a) for a in (f, k, mass, geometry)), *outs)
-    return _shaped(shape, outs)
+    return _run("density_at_rest_points", _generated.density_at_rest, True, f, k, mass,
+                geometry)
 
 
 def residual_density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: NDArray,
                      geometry: NDArray) -> NDArray:
     """``_generated.residual_density`` through the compiled kernel where it is available."""
-    shape = np.broadcast_shapes(f.shape[:-1], fd.shape[:-1], fdd.shape[:-1], k.shape[:-1],
-                                mass.shape[:-1], geometry.shape[:-1])
-    kernel = compiled("residual_density_points", _count(shape))
-    if kernel is None:
-        return _generated.residual_density(f, fd, fdd, k, mass, geometry)
-    outs = _outputs(shape, False)
-    kernel(*(_flat(shape, a) for a in (f, fd, fdd, k, mass, geometry)), *outs)
-    return _shaped(shape, outs)
+    return _run("residual_density_points", _generated.residual_density, False, f, fd, fdd, k,
+                mass, geometry)

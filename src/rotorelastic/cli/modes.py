@@ -28,6 +28,14 @@ if TYPE_CHECKING:
     from rotorelastic.section import ShearModel
 
 
+CoriolisOption = Annotated[
+    bool, typer.Option("--coriolis", help="Keep the Coriolis coupling (complex modes)")
+]
+NoStretchOption = Annotated[
+    bool, typer.Option("--no-stretch", help="Linearize about the inextensible steady state")
+]
+
+
 def _shear(choice: ShearChoice | str | None) -> ShearModel | None:
     from rotorelastic.section import ShearModel
     value = None if choice is None else str(choice)
@@ -92,13 +100,8 @@ def modes(
     elements: Annotated[int, typer.Option(help="Beam elements")] = 6,
     shear: Annotated[ShearChoice | None,
                      typer.Option(help="Shear model (default: the case's)")] = None,
-    coriolis: Annotated[
-        bool, typer.Option("--coriolis", help="Keep the Coriolis coupling (complex modes)")
-    ] = False,
-    no_stretch: Annotated[
-        bool,
-        typer.Option("--no-stretch", help="Linearize about the inextensible steady state"),
-    ] = False,
+    coriolis: CoriolisOption = False,
+    no_stretch: NoStretchOption = False,
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
 ) -> None:
     """Rotating natural frequencies, labels and participation of the blade."""
@@ -167,13 +170,8 @@ def fanplot(
     shear: Annotated[ShearChoice | None,
                      typer.Option(help="Shear model (default: the case's)")] = None,
     plot: Annotated[Path | None, typer.Option(help="Draw the fan plot (PNG)")] = None,
-    coriolis: Annotated[
-        bool, typer.Option("--coriolis", help="Keep the Coriolis coupling (complex modes)")
-    ] = False,
-    no_stretch: Annotated[
-        bool,
-        typer.Option("--no-stretch", help="Linearize about the inextensible steady state"),
-    ] = False,
+    coriolis: CoriolisOption = False,
+    no_stretch: NoStretchOption = False,
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
 ) -> None:
     """Frequencies against rotor speed (fan, or Campbell, diagram)."""

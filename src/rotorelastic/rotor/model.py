@@ -692,10 +692,7 @@ def root_loads(
     tp = undeformed_to_rotating(model.blade.precone)
 
     def vec(g, with_x):
-        u = g[..., _F["u"]] + (x if with_x else 0.0)
-        v = g[..., _F["vb"]] + g[..., _F["vs"]]
-        w = g[..., _F["wb"]] + g[..., _F["ws"]]
-        return np.stack([u, v, w], axis=-1) @ tp.T
+        return _displacement(g, x if with_x else 0.0, tp)
 
     arm = vec(f, True)  # from the root, hub-rotating frame
     mass = model.mass.reshape((*shape, -1))
@@ -741,6 +738,15 @@ def root_loads(
     return RootLoads(state.psi, force_on_blade, moment_on_blade)
 
 
+def _displacement(g: NDArray, x: NDArray | float, tp: NDArray) -> NDArray:
+    """(u + x, v_b + v_s, w_b + w_s) of field vectors ``g`` (..., 14) in the hub-rotating
+    frame (``tp``: undeformed to rotating); ``x`` adds the undeformed station."""
+    u = g[..., _F["u"]] + x
+    v = g[..., _F["vb"]] + g[..., _F["vs"]]
+    w = g[..., _F["wb"]] + g[..., _F["ws"]]
+    return np.stack([u, v, w], axis=-1) @ tp.T
+
+
 def _point_inertial_loads(model: BladeModel, state: BladeState, om: float):
     """Inertial force and moment about the root (nq, 3) of the concentrated masses."""
     f = model.point_fields(state.q)
@@ -751,10 +757,7 @@ def _point_inertial_loads(model: BladeModel, state: BladeState, om: float):
     tp = undeformed_to_rotating(model.blade.precone)
 
     def vec(g, with_x):
-        u = g[..., _F["u"]] + (x if with_x else 0.0)
-        v = g[..., _F["vb"]] + g[..., _F["vs"]]
-        w = g[..., _F["wb"]] + g[..., _F["ws"]]
-        return np.stack([u, v, w], axis=-1) @ tp.T
+        return _displacement(g, x if with_x else 0.0, tp)
 
     arm = vec(f, True)
     rot = np.einsum("ij,...jk->...ik", tp, _slope_axes(f))

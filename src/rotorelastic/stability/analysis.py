@@ -32,6 +32,7 @@ Friedmann, P. P., Hammond, C. E., Woo, T.-H., Int. J. Numer. Methods Eng. 11, 19
 from __future__ import annotations
 
 import enum
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -109,10 +110,7 @@ class StabilityResult:
 
     def index(self, label: str) -> int:
         """Position of the mode named ``label`` (the least damped if several)."""
-        idx = [i for i, lab in enumerate(self.labels) if lab == label]
-        if not idx:
-            raise InputError("mode", label, f"modes present: {', '.join(self.labels)}")
-        return min(idx, key=lambda i: self.damping[i])
+        return mode_index(self.labels, self.damping, label)
 
     @property
     def least_damped(self) -> int:
@@ -122,7 +120,7 @@ class StabilityResult:
     @property
     def unstable(self) -> tuple[str, ...]:
         """Labels of every mode with negative damping."""
-        return tuple(lab for lab, d in zip(self.labels, self.damping, strict=True) if d < 0.0)
+        return unstable_modes(self.labels, self.damping)
 
     @property
     def lag_damping(self) -> float:
@@ -132,6 +130,19 @@ class StabilityResult:
     @property
     def lag_frequency(self) -> float:
         return float(self.frequency[self.index("lag 1")])
+
+
+def mode_index(labels: Sequence[str], damping: Sequence[float] | FloatArray, label: str) -> int:
+    """Position of the mode named ``label`` (the least damped if several)."""
+    idx = [i for i, lab in enumerate(labels) if lab == label]
+    if not idx:
+        raise InputError("mode", label, f"modes present: {', '.join(labels)}")
+    return min(idx, key=lambda i: damping[i])
+
+
+def unstable_modes(labels: Sequence[str], damping: Sequence[float] | FloatArray) -> tuple[str, ...]:
+    """Labels of every mode with negative damping."""
+    return tuple(lab for lab, d in zip(labels, damping, strict=True) if d < 0.0)
 
 
 def _participation(

@@ -25,7 +25,12 @@ import xarray as xr
 from rotorelastic.config.schema import Case
 from rotorelastic.errors import InputError
 from rotorelastic.section import ShearModel
-from rotorelastic.stability.analysis import StabilityMethod, StabilityResult
+from rotorelastic.stability.analysis import (
+    StabilityMethod,
+    StabilityResult,
+    mode_index,
+    unstable_modes,
+)
 
 
 class Aerodynamics(enum.Enum):
@@ -67,19 +72,13 @@ class StabilityPoint:
                    tuple(float(f) for f in result.frequency), float(shaft_tilt),
                    float(controls.collective), float(controls.cosine), float(controls.sine))
 
-    def _index(self, label: str) -> int:
-        idx = [i for i, lab in enumerate(self.labels) if lab == label]
-        if not idx:
-            raise InputError("mode", label, f"modes present: {', '.join(self.labels)}")
-        return min(idx, key=lambda i: self.damping[i])
-
     @property
     def lag_damping(self) -> float:
-        return self.damping[self._index("lag 1")]
+        return self.damping[mode_index(self.labels, self.damping, "lag 1")]
 
     @property
     def lag_frequency(self) -> float:
-        return self.frequency[self._index("lag 1")]
+        return self.frequency[mode_index(self.labels, self.damping, "lag 1")]
 
     @property
     def least_damped(self) -> int:
@@ -87,7 +86,7 @@ class StabilityPoint:
 
     @property
     def unstable(self) -> tuple[str, ...]:
-        return tuple(lab for lab, d in zip(self.labels, self.damping, strict=True) if d < 0)
+        return unstable_modes(self.labels, self.damping)
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON record of ``rotorelastic stability --json`` (docs/cli.md)."""
