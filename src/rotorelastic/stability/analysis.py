@@ -178,15 +178,19 @@ def _structural_share(system: PeriodicLinearSystem, vectors: ComplexArray, eta: 
     return s / np.maximum(s + a, 1e-300)
 
 
-def _labels(system: PeriodicLinearSystem, by_mode: FloatArray, by_kind: FloatArray, share):
+def basis_ordinals(kinds: Sequence[ModeKind], frequencies: FloatArray) -> dict[int, str]:
+    """``"<kind> <ordinal>"`` of each basis mode, ordinals by frequency within a kind."""
     ordinal = {}
-    # basis modes are listed by frequency, so ordinals follow frequency within a kind
-    order = np.argsort(system.coordinate_frequencies)
     counts: dict[ModeKind, int] = {}
-    for i in order:
-        kind = system.coordinate_kinds[i]
+    for i in np.argsort(frequencies):
+        kind = kinds[i]
         counts[kind] = counts.get(kind, 0) + 1
-        ordinal[i] = f"{kind.value} {counts[kind]}"
+        ordinal[int(i)] = f"{kind.value} {counts[kind]}"
+    return ordinal
+
+
+def _labels(system: PeriodicLinearSystem, by_mode: FloatArray, by_kind: FloatArray, share):
+    ordinal = basis_ordinals(system.coordinate_kinds, system.coordinate_frequencies)
     structural = [m for m in range(by_mode.shape[0]) if share[m] >= 0.5]
     assigned: dict[int, str] = {}
     if structural:
@@ -224,8 +228,8 @@ def _mac(a: ComplexArray, b: ComplexArray) -> FloatArray:
     return num / np.maximum(den, 1e-300)
 
 
-def _resolve(eta: ComplexArray, vec: ComplexArray, ref_eta: ComplexArray, ref_vec: ComplexArray,
-             n_struct: int) -> ComplexArray:
+def resolve_frequencies(eta: ComplexArray, vec: ComplexArray, ref_eta: ComplexArray,
+                        ref_vec: ComplexArray, n_struct: int) -> ComplexArray:
     """Move each exponent's frequency by whole per-rev to its matched reference mode.
 
     Matching is by eigenvector correlation on the structural displacements, with the
@@ -283,6 +287,18 @@ def floquet_stability(
     integrator : Integrator
         Fourth-order Magnus (exact in hover, unconditionally stable) or classical RK4.
     """
+    eta, vec = floquet_modes(system, steps, reference, integrator)
+    return _result(system, eta, vec, StabilityMethod.FLOQUET)
+
+
+def floquet_modes(
+    system: PeriodicLinearSystem,
+    steps: int | None = None,
+    reference: StabilityResult | None = None,
+    integrator: Integrator = Integrator.MAGNUS,
+) -> tuple[ComplexArray, ComplexArray]:
+    """Characteristic exponents (frequencies resolved) and eigenvectors of the
+    transition matrix, all of them, unlabelled (see :func:`floquet_stability`)."""
     steps = system.n_samples // 2 if steps is None else int(steps)
     if steps < 1:
         raise InputError("steps", steps, "at least 1 RK4 step per rev")
@@ -298,8 +314,7 @@ def floquet_stability(
                              f"modes of size {system.size}")
         ref_lam = np.concatenate([reference.exponents, reference.exponents.conj()])
         ref_vec = np.concatenate([reference.vectors, reference.vectors.conj()], axis=1)
-    eta = _resolve(eta, vec, ref_lam, ref_vec, 2 * system.n_modes)
-    return _result(system, eta, vec, StabilityMethod.FLOQUET)
+    return resolve_frequencies(eta, vec, ref_lam, ref_vec, 2 * system.n_modes), vec
 
 
 def stability(system: PeriodicLinearSystem, method: StabilityMethod = StabilityMethod.FLOQUET,

@@ -1,0 +1,554 @@
+"""Multiblade stability: the N blades, their multiblade coordinates and the inflow states.
+
+The single-blade analysis (``stability.linearize``) treats every blade alike and alone:
+each blade's perturbation sees the steady inflow of the trim. With dynamic inflow the
+blades are coupled: the perturbation loads of all N blades drive the rotor's inflow
+states (``inflow.dynamic``: Pitt–Peters or Peters–He, in the fixed frame), and those
+states change the inflow every blade sees. This module builds that coupled system and
+finds its modes.
+
+Individual blade coordinates. Blade b (b = 0..N-1) sits at psi_b = psi + 2 pi b / N; its
+first-order state y_b (modal coordinates, their rates, any aerodynamic states) obeys the
+single-blade system at its own azimuth, y_b' = A(psi_b) y_b, plus the inflow's forcing.
+With the inflow of state s = f_s(r) h_s(m_s psi) (``rotor.inflow.InflowCoupling``)::
+
+    y_b' = A(psi_b) y_b - [0; Mbar^-1 F(psi_b) S(psi_b)] x
+    M x' + L^-1 x = G q,   q = sum_b W(psi_b) (L_r(psi_b) dr_b + L_rd(psi_b) dr_b'
+                                              + L_x(psi_b) S(psi_b) x)
+
+where F = dg/da (the modal force per inflow shape), L_* the derivatives of the blade's
+load integrals int F_z f_k dr (``rotor.inflow.inflow_channels``), S(psi) the shape weights
+of the states and W(psi) those of the loads.
+
+Multiblade coordinates (Coleman; Hohenemser & Yin; Johnson, *Helicopter Theory*, Ch. 8).
+Each blade quantity is written in the fixed frame as
+
+    z_b = z_0 + sum_{k=1}^{K} (z_kc cos k psi_b + z_ks sin k psi_b) + z_d (-1)^b,
+
+K = (N - 1) / 2 (odd N) or (N - 2) / 2 (even N, with the differential coordinate z_d);
+the modal rates transform as their derivatives (z_b' = T z' + T' z), so the state of the
+system is (coordinates, their rates, aerodynamic coordinates, inflow). The coupling to
+the inflow is explicit in these coordinates: Pitt–Peters's lambda_0 reaches only the
+collective coordinates, lambda_1c and lambda_1s only the first cyclic ones, and in hover
+the reactionless coordinates (k >= 2 and the differential one) do not couple at all. In
+hover the multiblade system then has constant coefficients and its eigenvalues are exact.
+An inflow harmonic m reaches the coordinates of harmonics m mod N (aliasing); for even N
+the harmonic N/2 reaches the differential coordinate through cos(N psi / 2), a periodic
+coefficient even in hover. In forward flight the system is periodic (period 2 pi / N);
+its Floquet exponents are found over one blade passage (see :func:`_floquet`),
+frequencies resolved against the constant-coefficient (fixed-frame) approximation, the
+customary multiblade approximation.
+
+Mode labels. The basis mode that dominates a mode's displacement names it, with the
+multiblade form that holds most of it: ``"lag 1 regressive"``, ``"flap 1 collective"``,
+``"lag 1 progressive"``, ``"lag 1 differential"``, ``"flap 2 cyclic 2 progressive"``;
+modes held by the inflow states are ``"inflow 1"``, .... A cyclic mode's whirl follows
+from its cosine and sine amplitudes a_c, a_s: the blade motion splits into components at
+omega + k (amplitude |a_c - i a_s|) and omega - k (|a_c + i a_s|) per rev in the rotating
+frame; the mode is progressive when the second dominates with omega > k (the fixed-frame
+frequency omega = nu + k), regressive otherwise (omega = |nu - k|).
+
+References
+----------
+Hohenemser, K. H., Yin, S. K., "Some applications of the method of multiblade
+coordinates", J. American Helicopter Society 17(3), 1972.
+Pitt, D. M., Peters, D. A., "Theoretical prediction of dynamic-inflow derivatives",
+Vertica 5(1), 1981 (the rigid rotor with dynamic inflow in multiblade coordinates).
+Gaonkar, G. H., Peters, D. A., "Effectiveness of current dynamic-inflow models in hover
+and forward flight", J. American Helicopter Society 31(2), 1986.
+Johnson, W., *Helicopter Theory*, Princeton, 1980, Ch. 8 and 12.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.optimize import linear_sum_assignment
+
+from rotorelastic.errors import InputError
+from rotorelastic.inflow.dynamic import InflowModel
+from rotorelastic.modes import ModeKind
+from rotorelastic.modes.vibration import KINDS
+from rotorelastic.rotor import RotorModel
+from rotorelastic.rotor.inflow import (
+    InflowChannels,
+    InflowCoupling,
+    inflow_channels,
+    inflow_coupling,
+    steady_mass_flow,
+)
+from rotorelastic.stability.analysis import (
+    StabilityMethod,
+    StabilityResult,
+    basis_ordinals,
+    resolve_frequencies,
+)
+from rotorelastic.stability.equilibrium import Equilibrium
+from rotorelastic.stability.floquet import transition_matrix_magnus
+from rotorelastic.stability.linearize import PeriodicLinearSystem, linearize
+
+FloatArray = NDArray[np.float64]
+ComplexArray = NDArray[np.complex128]
+
+INFLOW_LABEL = "inflow"
+"""Label of modes carried by the inflow states."""
+
+
+@dataclass(frozen=True)
+class MultibladeCoordinate:
+    """One multiblade coordinate: its name, harmonic k and trigonometric function."""
+
+    name: str
+    harmonic: int
+    function: str  # "1" (collective), "cos", "sin" or "alt" ((-1)^b)
+
+
+def multiblade_coordinates(blades: int) -> tuple[MultibladeCoordinate, ...]:
+    """The N coordinates: collective, cyclic (kc, ks) pairs, differential for even N."""
+    if blades < 1:
+        raise InputError("blades", blades, "at least one blade")
+    out = [MultibladeCoordinate("collective", 0, "1")]
+    for k in range(1, (blades - 1) // 2 + 1):
+        out += [MultibladeCoordinate(f"{k}c", k, "cos"), MultibladeCoordinate(f"{k}s", k, "sin")]
+    if blades % 2 == 0 and blades > 1:
+        out.append(MultibladeCoordinate("differential", blades // 2, "alt"))
+    return tuple(out)
+
+
+def multiblade_transform(blades: int, psi: NDArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """T, T' and T'' (ns, N blades, N coordinates): blade b's value is T[b] @ z."""
+    coords = multiblade_coordinates(blades)
+    psi = np.asarray(psi, dtype=float)
+    pb = psi[:, None] + 2 * np.pi * np.arange(blades)[None, :] / blades
+    t = np.zeros((psi.size, blades, blades))
+    td, tdd = np.zeros_like(t), np.zeros_like(t)
+    for j, c in enumerate(coords):
+        k = c.harmonic
+        if c.function == "1":
+            t[:, :, j] = 1.0
+        elif c.function == "alt":
+            t[:, :, j] = (-1.0) ** np.arange(blades)[None, :]
+        elif c.function == "cos":
+            t[:, :, j], td[:, :, j], tdd[:, :, j] = (np.cos(k * pb), -k * np.sin(k * pb),
+                                                     -k * k * np.cos(k * pb))
+        else:
+            t[:, :, j], td[:, :, j], tdd[:, :, j] = (np.sin(k * pb), k * np.cos(k * pb),
+                                                     -k * k * np.sin(k * pb))
+    return t, td, tdd
+
+
+@dataclass(frozen=True, eq=False)
+class MultibladeSystem:
+    """The rotor's perturbation system in multiblade coordinates.
+
+    Attributes
+    ----------
+    system : PeriodicLinearSystem
+        x' = A(psi) x, sampled over one revolution. State: the modal coordinates of every
+        multiblade coordinate (coordinate-major: N n), their rates (N n), the aerodynamic
+        states (N n_a, if any), then the inflow states. ``system.n_modes`` is N n.
+    blades : int
+    coordinates : tuple of MultibladeCoordinate
+    blade_modes : int
+        n, modal coordinates per blade.
+    aero_states : int
+        n_a, aerodynamic states per blade.
+    inflow_states : tuple of str
+        Names of the inflow states (empty without dynamic inflow).
+    blade_labels : tuple of str
+        ``"lag 1"``, ... of the blade's basis modes.
+    """
+
+    system: PeriodicLinearSystem
+    blades: int
+    coordinates: tuple[MultibladeCoordinate, ...]
+    blade_modes: int
+    aero_states: int
+    inflow_states: tuple[str, ...]
+    blade_labels: tuple[str, ...]
+
+
+def _kron(a: NDArray, b: NDArray) -> NDArray:
+    """Batched Kronecker product (ns, p, q) x (m, m) -> (ns, p m, q m)."""
+    ns, p, q = a.shape
+    m = b.shape[0]
+    return (a[:, :, None, :, None] * b[None, None, :, None, :]).reshape(ns, p * m, q * m)
+
+
+def multiblade_system(
+    rotor: RotorModel,
+    blade: PeriodicLinearSystem,
+    channels: InflowChannels | None = None,
+    coupling: InflowCoupling | None = None,
+) -> MultibladeSystem:
+    """Couple N copies of the single-blade system (and the inflow) in multiblade coordinates.
+
+    Parameters
+    ----------
+    rotor : RotorModel
+        The rotor (number of blades, modal mass).
+    blade : PeriodicLinearSystem
+        The single-blade system, sampled at a number of azimuths divisible by N (blade b
+        then falls on the samples shifted by b ns / N).
+    channels, coupling : optional
+        The blade's inflow couplings at ``blade.psi`` and the inflow model's description;
+        both or neither (without them the blades are uncoupled and the system is the
+        multiblade form of N independent blades).
+    """
+    nb = int(rotor.blades)
+    ns, m, n = blade.n_samples, blade.size, blade.n_modes
+    if ns % nb:
+        raise InputError("samples", ns, f"a multiple of the number of blades ({nb})")
+    if (channels is None) != (coupling is None):
+        raise InputError("channels/coupling", (channels is None, coupling is None),
+                         "both the inflow channels and the coupling, or neither")
+    if coupling is not None and m != 2 * n:
+        raise InputError("aero", f"{m - 2 * n} aerodynamic states per blade",
+                         "dynamic inflow with the quasi-steady section loads (no states)")
+    nx = 0 if coupling is None else coupling.n_states
+    shift = ns // nb
+    index = (np.arange(ns)[:, None] + shift * np.arange(nb)[None, :]) % ns  # (ns, nb)
+    psi_b = blade.psi[:, None] + 2 * np.pi * np.arange(nb)[None, :] / nb
+    size = nb * m + nx
+    a_ibc = np.zeros((ns, size, size))
+    for b in range(nb):
+        sl = slice(b * m, (b + 1) * m)
+        a_ibc[:, sl, sl] = blade.matrices[index[:, b]]
+    if coupling is not None and channels is not None:
+        minv = np.linalg.inv(rotor.modal_mass)
+        dyn = coupling.dynamics
+        b_in = dyn.input_matrix
+        xs = slice(nb * m, size)
+        a_ibc[:, xs, xs] = dyn.state_matrix
+        for b in range(nb):
+            s_w = coupling.state_weights(psi_b[:, b])  # (ns, nf, nx)
+            l_w = coupling.load_weights(psi_b[:, b])  # (ns, nl, nf)
+            k = index[:, b]
+            a_ibc[:, b * m + n:b * m + 2 * n, xs] = -minv @ channels.forcing[k] @ s_w
+            a_ibc[:, xs, b * m:b * m + n] = b_in @ l_w @ channels.loads_r[k]
+            a_ibc[:, xs, b * m + n:b * m + 2 * n] = b_in @ l_w @ channels.loads_rd[k]
+            a_ibc[:, xs, xs] += b_in @ l_w @ channels.loads_inflow[k] @ s_w
+    # z_ibc = Tr z_mbc:  Tr = T (x) I_m + T' (x) P, P taking displacements to rate slots
+    t, td, tdd = multiblade_transform(nb, blade.psi)
+    eye, p = np.eye(m), np.zeros((m, m))
+    p[n:2 * n, :n] = np.eye(n)
+    tr = _kron(t, eye) + _kron(td, p)
+    tr_d = _kron(td, eye) + _kron(tdd, p)
+    nm = nb * m
+    a = np.zeros_like(a_ibc)
+    a[:, :nm, :nm] = np.linalg.solve(tr, a_ibc[:, :nm, :nm] @ tr - tr_d)
+    if nx:
+        a[:, :nm, nm:] = np.linalg.solve(tr, a_ibc[:, :nm, nm:])
+        a[:, nm:, :nm] = a_ibc[:, nm:, :nm] @ tr
+        a[:, nm:, nm:] = a_ibc[:, nm:, nm:]
+    # reorder (coordinate, blade state) to (displacements, rates, aero states), inflow
+    na = m - 2 * n
+    order = ([j * m + i for j in range(nb) for i in range(n)]
+             + [j * m + n + i for j in range(nb) for i in range(n)]
+             + [j * m + 2 * n + i for j in range(nb) for i in range(na)]
+             + list(range(nm, size)))
+    a = a[:, order][:, :, order]
+    system = PeriodicLinearSystem(
+        psi=blade.psi,
+        matrices=a,
+        n_modes=nb * n,
+        coordinate_kinds=tuple(blade.coordinate_kinds) * nb,
+        coordinate_fractions=np.tile(blade.coordinate_fractions, (nb, 1)),
+        coordinate_frequencies=np.tile(blade.coordinate_frequencies, nb),
+    )
+    ordinals = basis_ordinals(blade.coordinate_kinds, blade.coordinate_frequencies)
+    return MultibladeSystem(
+        system, nb, multiblade_coordinates(nb), n, na,
+        () if coupling is None else tuple(coupling.dynamics.states),
+        tuple(ordinals[i] for i in range(n)),
+    )
+
+
+@dataclass(frozen=True)
+class MultibladeResult(StabilityResult):
+    """Modes of the multiblade system (see :class:`StabilityResult`; labels as the module
+    says). Frequencies are in the fixed frame (per rev).
+
+    ``lag_damping`` is that of the least damped mode of the fundamental lag mode in any
+    multiblade form (``"lag 1 ..."``); ``blade_frequency`` is each mode's frequency in the
+    rotating frame (per rev; the fixed-frame one for collective and differential modes).
+    """
+
+    blade_frequency: FloatArray = field(default_factory=lambda: np.zeros(0))
+
+    def forms(self, blade_mode: str) -> tuple[int, ...]:
+        """Positions of the modes of one blade mode (e.g. ``"lag 1"``) in every form."""
+        return tuple(i for i, lab in enumerate(self.labels)
+                     if lab.startswith(blade_mode + " ") and "#" not in lab)
+
+    @property
+    def lag_damping(self) -> float:
+        idx = self.forms("lag 1")
+        if not idx:
+            raise InputError("mode", "lag 1", f"modes present: {', '.join(self.labels)}")
+        return float(min(self.damping[i] for i in idx))
+
+    @property
+    def lag_frequency(self) -> float:
+        idx = self.forms("lag 1")
+        return float(self.frequency[min(idx, key=lambda i: self.damping[i])])
+
+
+def _forms(coords: tuple[MultibladeCoordinate, ...]) -> tuple[str, ...]:
+    """The multiblade forms a blade mode takes: collective, progressive and regressive
+    per cyclic harmonic, differential."""
+    out: list[str] = []
+    for c in coords:
+        if c.function == "cos":
+            out += (["progressive", "regressive"] if c.harmonic == 1 else
+                    [f"cyclic {c.harmonic} progressive", f"cyclic {c.harmonic} regressive"])
+        elif c.function != "sin":
+            out.append(c.name)
+    return tuple(out)
+
+
+def _participation(coords, disp: ComplexArray, w: float) -> tuple[FloatArray, FloatArray]:
+    """Share of each (basis mode, form) in one mode's displacement, and the blade motion's
+    frequency in the rotating frame for each (both (n, forms); see the module on whirl)."""
+    parts: list[FloatArray] = []
+    rotating: list[FloatArray] = []
+    for j, c in enumerate(coords):
+        if c.function == "sin":
+            continue
+        if c.function != "cos":
+            parts.append(np.abs(disp[j]) ** 2)
+            rotating.append(np.full(disp.shape[1], w))
+            continue
+        k = c.harmonic
+        a_c, a_s = disp[j], disp[j + 1]
+        minus = np.abs(a_c + 1j * a_s) ** 2 / 2  # blade motion at omega - k
+        plus = np.abs(a_c - 1j * a_s) ** 2 / 2  # at omega + k
+        if w > k:
+            parts += [minus, plus]
+            rotating += [np.full_like(minus, w - k), np.full_like(plus, w + k)]
+        else:
+            parts += [np.zeros_like(minus), plus + minus]
+            rotating += [np.full_like(minus, k - w), np.where(plus > minus, w + k, k - w)]
+    share = np.stack(parts, axis=1)
+    return share / max(float(share.sum()), 1e-300), np.stack(rotating, axis=1)
+
+
+def _labels(mb: MultibladeSystem, eta: ComplexArray, vec: ComplexArray,
+            is_structural: NDArray[np.bool_]):
+    """Labels, kinds, participation by kind and rotating frequency of each mode.
+
+    As in the single-blade analysis, each (basis mode, form) names at most one mode: the
+    assignment of largest participation among the structural modes; further structural
+    modes take their dominant pair's name numbered ``#2``, ...
+    """
+    nb, n, na = mb.blades, mb.blade_modes, mb.aero_states
+    disp = vec[:nb * n].reshape(nb, n, -1)
+    amp = np.abs(disp) ** 2
+    aero = np.sum(np.abs(vec[2 * nb * n:2 * nb * n + nb * na]) ** 2, axis=0)
+    inflow = np.sum(np.abs(vec[2 * nb * n + nb * na:]) ** 2, axis=0)
+    by_basis = amp.sum(axis=0).T  # (modes, n)
+    by_basis = by_basis / np.maximum(by_basis.sum(axis=1, keepdims=True), 1e-300)
+    fractions = by_basis @ mb.system.coordinate_fractions[:n]
+    fractions /= np.maximum(fractions.sum(axis=1, keepdims=True), 1e-300)
+    forms = _forms(mb.coordinates)
+    share = np.zeros((vec.shape[1], n, len(forms)))
+    rotating = np.zeros((vec.shape[1], n, len(forms)))
+    for mode in range(vec.shape[1]):
+        share[mode], rotating[mode] = _participation(mb.coordinates, disp[:, :, mode],
+                                                     float(eta[mode].imag))
+    names = [f"{mb.blade_labels[i]} {f}" for i in range(n) for f in forms]
+    chosen = np.flatnonzero(is_structural)
+    assigned: dict[int, int] = {}
+    if chosen.size:
+        rows, cols = linear_sum_assignment(-share[chosen].reshape(chosen.size, -1))
+        assigned = {int(chosen[i]): int(j) for i, j in zip(rows, cols, strict=True)}
+    labels: list[str] = []
+    kinds: list[ModeKind | None] = []
+    blade_frequency = np.array(eta.imag, dtype=float)
+    counts = {"aero": 0, INFLOW_LABEL: 0}
+    seen: dict[str, int] = {}
+    for mode in range(vec.shape[1]):
+        if not is_structural[mode]:
+            name = INFLOW_LABEL if inflow[mode] >= aero[mode] else "aero"
+            counts[name] += 1
+            labels.append(f"{name} {counts[name]}")
+            kinds.append(None)
+            continue
+        pair = assigned.get(mode)
+        if pair is None:
+            pair = int(np.argmax(share[mode]))
+            base = names[pair]
+            seen[base] = seen.get(base, 1) + 1
+            labels.append(f"{base} #{seen[base]}")
+        else:
+            labels.append(names[pair])
+        blade_frequency[mode] = rotating[mode].ravel()[pair]
+        kinds.append(KINDS[int(np.argmax(fractions[mode]))])
+    return tuple(labels), tuple(kinds), fractions, blade_frequency
+
+
+def _differential_sign(mb: MultibladeSystem) -> FloatArray:
+    """D: -1 on the states of the differential coordinate, +1 elsewhere."""
+    nb, n, na = mb.blades, mb.blade_modes, mb.aero_states
+    d = np.ones(mb.system.size)
+    for j, c in enumerate(mb.coordinates):
+        if c.function == "alt":
+            d[j * n:(j + 1) * n] = -1.0
+            d[nb * n + j * n:nb * n + (j + 1) * n] = -1.0
+            d[2 * nb * n + j * na:2 * nb * n + (j + 1) * na] = -1.0
+    return d
+
+
+def _structural(mb: MultibladeSystem, eta: ComplexArray, vec: ComplexArray) -> NDArray[np.bool_]:
+    """Which eigenvalues belong to the blades' motion: all but the (size - 2 N n) of
+    smallest structural share, a conjugate pair counted together.
+
+    The share compares |dr|^2 |eta|^2 + |dr'|^2 (unit modal coordinates) with the
+    aerodynamic and inflow states. Counting, rather than a threshold, keeps it right where
+    the inflow follows the blades quasi-statically and both hold comparable amplitudes.
+    """
+    nb, n = mb.blades, mb.blade_modes
+    s = np.sum(np.abs(vec[:nb * n]) ** 2, axis=0) * np.maximum(np.abs(eta), 1.0) ** 2
+    s = s + np.sum(np.abs(vec[nb * n:2 * nb * n]) ** 2, axis=0)
+    rest = np.sum(np.abs(vec[2 * nb * n:]) ** 2, axis=0)
+    share = s / np.maximum(s + rest, 1e-300)
+    others = mb.system.size - 2 * nb * n
+    held = np.ones(eta.size, dtype=bool)
+    # rank by share, conjugates (equal shares up to round-off) kept adjacent
+    order = np.lexsort((np.abs(eta.imag), np.round(share, 12)))
+    held[order[:others]] = False
+    return held
+
+
+def _floquet(mb: MultibladeSystem, steps: int | None) -> tuple[ComplexArray, ComplexArray]:
+    """Floquet exponents over one blade passage P = 2 pi / N.
+
+    Blade b + 1 at psi is blade b at psi + P, so A(psi + P) = D A(psi) D, D flipping the
+    sign of the differential coordinate; the transition over a revolution is then
+    (D Phi(P))^N, and the eigenvalues mu of D Phi(P) give exponents ln(mu) / P known
+    modulo N per rev. The N forms of a blade mode, whose revolution multipliers
+    coincide for identical blades (frequencies nu, nu +- 1, ...), have distinct mu, so
+    their eigenvectors are well defined. Frequencies are then resolved to the fixed frame
+    against the constant-coefficient modes.
+    """
+    nb = mb.blades
+    system = mb.system
+    steps = system.n_samples // (2 * nb) if steps is None else int(steps)
+    if steps < 1:
+        raise InputError("steps", steps, "at least 1 step per blade passage")
+    passage = system.period / nb
+    phi = transition_matrix_magnus(system, system.size, passage, steps)
+    lam, vec = np.linalg.eig(_differential_sign(mb)[:, None] * phi)
+    eta = np.log(lam.astype(complex)) / passage
+    ref_lam, ref_vec = np.linalg.eig(system.mean())
+    return resolve_frequencies(eta, vec, ref_lam, ref_vec, 2 * system.n_modes), vec
+
+
+def multiblade_stability(
+    mb: MultibladeSystem,
+    method: StabilityMethod = StabilityMethod.FLOQUET,
+    steps: int | None = None,
+) -> MultibladeResult:
+    """Modes of the multiblade system: Floquet (over a blade passage, ``steps`` Magnus
+    steps, default those of the samples), or the eigenvalues of its azimuthal mean (the
+    constant-coefficient approximation; exact in hover)."""
+    if method is StabilityMethod.CONSTANT:
+        eta, vec = np.linalg.eig(mb.system.mean())
+    else:
+        eta, vec = _floquet(mb, steps)
+    held = _structural(mb, eta, vec)
+    keep = eta.imag >= -1e-9
+    eta, vec, held = eta[keep], vec[:, keep], held[keep]
+    order = np.lexsort((eta.real, np.round(eta.imag, 9)))
+    eta, vec, held = eta[order], vec[:, order], held[order]
+    labels, kinds, fractions, rotating = _labels(mb, eta, vec, held)
+    return MultibladeResult(eta, vec, labels, kinds, fractions, method,
+                            np.exp(mb.system.period * eta), blade_frequency=rotating)
+
+
+@dataclass(frozen=True, eq=False)
+class DynamicInflowStability:
+    """Modes of the coupled rotor with dynamic inflow about one equilibrium.
+
+    Attributes
+    ----------
+    blade : PeriodicLinearSystem
+        The single-blade perturbation system.
+    coupling : InflowCoupling
+    system : MultibladeSystem
+    result : MultibladeResult
+    """
+
+    blade: PeriodicLinearSystem
+    coupling: InflowCoupling
+    system: MultibladeSystem
+    result: MultibladeResult
+
+    @property
+    def lag_damping(self) -> float:
+        return self.result.lag_damping
+
+
+def multiblade_samples(samples: int, blades: int) -> int:
+    """The least number of azimuths >= ``samples`` divisible by 2 N (so that each blade
+    falls on the samples and Magnus steps use them)."""
+    step = 2 * int(blades) // math.gcd(2, int(blades))
+    return int(math.ceil(samples / step) * step)
+
+
+def dynamic_inflow_stability(
+    rotor: RotorModel,
+    equilibrium: Equilibrium,
+    model: InflowModel = InflowModel.PITT_PETERS,
+    method: StabilityMethod = StabilityMethod.FLOQUET,
+    *,
+    harmonics: int = 1,
+    max_radial: int | None = None,
+    samples: int = 72,
+) -> DynamicInflowStability:
+    """Stability of the N blades coupled through the dynamic inflow, about an equilibrium.
+
+    The perturbation inflow model is linearized about the equilibrium's steady inflow
+    (its mass flow and wake skew, ``rotor.inflow.steady_mass_flow``), whichever steady
+    model the trim used (Drees, uniform or Pitt–Peters).
+
+    Parameters
+    ----------
+    rotor : RotorModel
+        With quasi-steady section loads.
+    equilibrium : Equilibrium
+        A trimmed (or fixed-control) periodic equilibrium with a steady inflow.
+    model : InflowModel
+        Pitt–Peters (3 states) or Peters–He (``harmonics``, ``max_radial``).
+    method : StabilityMethod
+    samples : int
+        Azimuths per rev, rounded up to a multiple of 2 N.
+    """
+    ns = multiblade_samples(samples, rotor.blades)
+    blade = linearize(rotor, equilibrium.controls, equilibrium.flight, equilibrium.response,
+                      samples=ns)
+    coupling = inflow_coupling(rotor, model, steady_mass_flow(equilibrium.flight), harmonics,
+                               max_radial)
+    r, rd = equilibrium.response.evaluate(blade.psi)
+    channels = inflow_channels(rotor, equilibrium.controls, equilibrium.flight, blade.psi, r,
+                               rd, coupling.shapes)
+    system = multiblade_system(rotor, blade, channels, coupling)
+    return DynamicInflowStability(blade, coupling, system, multiblade_stability(system, method))
+
+
+__all__ = [
+    "INFLOW_LABEL",
+    "DynamicInflowStability",
+    "MultibladeCoordinate",
+    "MultibladeResult",
+    "MultibladeSystem",
+    "dynamic_inflow_stability",
+    "multiblade_coordinates",
+    "multiblade_samples",
+    "multiblade_stability",
+    "multiblade_system",
+    "multiblade_transform",
+]
