@@ -89,6 +89,14 @@ class InflowChoice(enum.StrEnum):
     PITT_PETERS = "pitt-peters"
 
 
+class DynamicInflowChoice(enum.StrEnum):
+    """Inflow of the stability equations (``inflow.PerturbationInflow``)."""
+
+    NONE = "none"
+    PITT_PETERS = "pitt-peters"
+    PETERS_HE = "peters-he"
+
+
 class PatternChoice(enum.StrEnum):
     """Signs of the tailored outer plies on the four walls."""
 

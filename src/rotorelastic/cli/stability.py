@@ -16,6 +16,7 @@ from rotorelastic.cli import app
 from rotorelastic.cli._options import (
     PLOT_SUFFIXES,
     AeroChoice,
+    DynamicInflowChoice,
     InflowChoice,
     MethodChoice,
     ShearChoice,
@@ -55,18 +56,22 @@ def _enum(name: str, value: str, kind: type, allowed: str):
 def stability_rows(cfg: Any, mu: np.ndarray, ct_sigma: np.ndarray, aero: str,
                    shear: ShearModel | None, method: StabilityMethod,
                    trim_kind: str = "wind-tunnel", progress: bool = False,
-                   inflow: str | None = None) -> list[dict[str, Any]]:
+                   inflow: str | None = None, dynamic_inflow: str | None = None,
+                   inflow_harmonics: int | None = None) -> list[dict[str, Any]]:
     """One row per (C_T/sigma, mu) condition (the JSON of docs/cli.md), by
     :func:`rotorelastic.study.advance.advance_ratio_sweep`; ``progress`` shows a bar on
-    stderr when there is more than one condition; ``inflow`` the steady inflow model
-    (the case's when None)."""
+    stderr when there is more than one condition; ``inflow`` the steady inflow model,
+    ``dynamic_inflow`` and ``inflow_harmonics`` that of the stability equations (the
+    case's when None)."""
     from rotorelastic.study.advance import advance_ratio_sweep
 
     total = len(mu) * len(ct_sigma)
     with _progress(progress and total > 1, total) as tick:
         points = advance_ratio_sweep(cfg, [float(m) for m in mu], [float(c) for c in ct_sigma],
                                      aero=aero, trim=trim_kind, method=method, shear=shear,
-                                     progress=tick, inflow=inflow)
+                                     progress=tick, inflow=inflow,
+                                     dynamic_inflow=dynamic_inflow,
+                                     inflow_harmonics=inflow_harmonics)
     return [p.to_dict() for p in points]
 
 
@@ -103,6 +108,12 @@ def stability(
     inflow: Annotated[InflowChoice | None, typer.Option(
         help="Steady inflow model of the trim (default: the case's flight.inflow, else "
         "drees)")] = None,
+    dynamic_inflow: Annotated[DynamicInflowChoice | None, typer.Option(
+        help="Inflow states in the stability equations, coupling the N blades (multiblade "
+        "modes: lag 1 regressive, ...; default: the case's flight.dynamic_inflow, else "
+        "none)")] = None,
+    inflow_harmonics: Annotated[int | None, typer.Option(
+        help="Highest Peters-He harmonic, 0 to 16 (default: the case's, else 1)")] = None,
 ) -> None:
     """Aeroelastic stability (lag damping) of the trimmed rotor over advance ratio."""
     from rotorelastic.config import load_case
@@ -125,7 +136,9 @@ def stability(
         if aero == "unsteady":
             trim_note = " (the default with unsteady aerodynamics)"
     rows = stability_rows(cfg, mus, cts, aero, shear_model, how, str(trim_kind),
-                          progress=not json_out, inflow=None if inflow is None else str(inflow))
+                          progress=not json_out, inflow=None if inflow is None else str(inflow),
+                          dynamic_inflow=None if dynamic_inflow is None else str(dynamic_inflow),
+                          inflow_harmonics=inflow_harmonics)
     check_finite(rows, "stability")
     if plot is not None:
         from rotorelastic.plots import save_figure
@@ -143,7 +156,11 @@ def stability(
         doc = {"method": how.value, "aero": aero, "trim": trim_kind, "rows": rows}
         typer.echo(json.dumps(doc, indent=2))
         return
-    table = Table(title=f"Lag damping ({how.value}, {aero}, {trim_kind} trim{trim_note})")
+    coupled = rows[0].get("dynamic_inflow", "none") if rows else "none"
+    inflow_note = "" if coupled == "none" else (
+        f", {coupled} dynamic inflow: least damped multiblade lag form")
+    table = Table(title=f"Lag damping ({how.value}, {aero}, {trim_kind} trim{trim_note}"
+                  f"{inflow_note})")
     for col in ("C_T/sigma", "mu", "lag damping /rev", "lag freq /rev", "shaft tilt deg",
                 "least damped", "/rev"):
         table.add_column(col, justify="right")

@@ -41,7 +41,7 @@ from rotorelastic.config.schema import (
 from rotorelastic.constants import SEA_LEVEL_SPEED_OF_SOUND
 from rotorelastic.errors import InputError
 from rotorelastic.frames import GENERALIZED_STRAINS
-from rotorelastic.inflow import SteadyInflow
+from rotorelastic.inflow import PerturbationInflow, SteadyInflow
 from rotorelastic.rotor import AxialTreatment, RotorModel, build_rotor
 from rotorelastic.rotor.model import TipLoss
 from rotorelastic.section import (
@@ -568,3 +568,11 @@ def build_rotor_model(
 def steady_inflow(case: Case) -> SteadyInflow:
     """The case's ``flight.inflow`` (Drees when the case has no flight block)."""
     return SteadyInflow(case.flight.inflow if case.flight is not None else "drees")
+
+
+def perturbation_inflow(case: Case) -> tuple[PerturbationInflow, int]:
+    """The case's ``flight.dynamic_inflow`` and ``flight.inflow_harmonics`` (none, 1
+    without a flight block)."""
+    if case.flight is None:
+        return PerturbationInflow.NONE, 1
+    return PerturbationInflow(case.flight.dynamic_inflow), int(case.flight.inflow_harmonics)

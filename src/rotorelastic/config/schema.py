@@ -311,6 +311,13 @@ class FlightSpec(Strict):
         "drees", description="Steady inflow of the trim and the periodic response: Glauert "
         "momentum with Drees's gradients, uniform momentum, or steady Pitt-Peters from the "
         "thrust and the aerodynamic hub moments (inflow.SteadyInflow)")
+    dynamic_inflow: Literal["none", "pitt-peters", "peters-he"] = Field(
+        "none", description="Inflow of the stability equations: none, or the perturbation "
+        "states of Pitt-Peters or Peters-He coupling the N blades in multiblade coordinates "
+        "(inflow.PerturbationInflow; quasi-steady section loads)")
+    inflow_harmonics: int = Field(
+        1, ge=0, le=16, description="Highest harmonic of the Peters-He states (1: 3 states, "
+        "2: 6, 3: 10, 4: 15)")
 
 
 class Case(Strict):

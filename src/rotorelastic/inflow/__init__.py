@@ -10,6 +10,7 @@ Public API::
     # dynamic inflow (states (lambda_0, lambda_1s, lambda_1c) or Peters-He's)
     pitt_peters_steady(C_T, C_L, C_M, mu, shaft_tilt) -> PittPetersInflow
     linear_inflow_dynamics(InflowModel.PITT_PETERS | PETERS_HE, mass_flow(..)) -> InflowDynamics
+    PerturbationInflow.NONE | PITT_PETERS | PETERS_HE (.model()): the stability's choice
     # tip loss
     prandtl_tip_loss(r, inflow_angle, blades), hover_bemt_inflow(..) -> BemtInflow
 """
@@ -27,6 +28,7 @@ from rotorelastic.inflow.dynamic import (
     InflowDynamics,
     InflowModel,
     MassFlow,
+    PerturbationInflow,
     PetersHeInflow,
     PittPetersInflow,
     linear_inflow_dynamics,
@@ -46,6 +48,7 @@ __all__ = [
     "LinearInflow",
     "MassFlow",
     "MomentumInflow",
+    "PerturbationInflow",
     "PetersHeInflow",
     "PittPetersInflow",
     "PittPetersSteady",

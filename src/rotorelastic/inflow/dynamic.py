@@ -156,6 +156,24 @@ class InflowModel(enum.Enum):
     PETERS_HE = "peters_he"
 
 
+class PerturbationInflow(enum.Enum):
+    """The inflow of the stability equations (case file ``flight.dynamic_inflow``,
+    ``--dynamic-inflow``): none (each blade sees the trim's steady inflow), or the
+    perturbation states of a dynamic inflow model coupling the blades."""
+
+    NONE = "none"
+    PITT_PETERS = "pitt-peters"
+    PETERS_HE = "peters-he"
+
+    def model(self) -> InflowModel | None:
+        """The dynamic inflow model of this choice (None for none)."""
+        if self is PerturbationInflow.PITT_PETERS:
+            return InflowModel.PITT_PETERS
+        if self is PerturbationInflow.PETERS_HE:
+            return InflowModel.PETERS_HE
+        return None
+
+
 # --- mass flow ----------------------------------------------------------------------------
 
 

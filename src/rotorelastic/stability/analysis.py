@@ -124,12 +124,13 @@ class StabilityResult:
 
     @property
     def lag_damping(self) -> float:
-        """Damping of the fundamental lag mode (per rev, positive = stable)."""
-        return float(self.damping[self.index("lag 1")])
+        """Damping of the fundamental lag mode (per rev, positive = stable); in a multiblade
+        analysis that of its least damped form (:func:`lag_mode_index`)."""
+        return float(self.damping[lag_mode_index(self.labels, self.damping)])
 
     @property
     def lag_frequency(self) -> float:
-        return float(self.frequency[self.index("lag 1")])
+        return float(self.frequency[lag_mode_index(self.labels, self.damping)])
 
 
 def mode_index(labels: Sequence[str], damping: Sequence[float] | FloatArray, label: str) -> int:
@@ -138,6 +139,17 @@ def mode_index(labels: Sequence[str], damping: Sequence[float] | FloatArray, lab
     if not idx:
         raise InputError("mode", label, f"modes present: {', '.join(labels)}")
     return min(idx, key=lambda i: damping[i])
+
+
+def lag_mode_index(labels: Sequence[str], damping: Sequence[float] | FloatArray) -> int:
+    """Position of the fundamental lag mode: ``"lag 1"``, or in a multiblade analysis the
+    least damped of its forms (``"lag 1 regressive"``, ``"lag 1 collective"``, ...)."""
+    if "lag 1" in labels:
+        return mode_index(labels, damping, "lag 1")
+    forms = [i for i, lab in enumerate(labels) if lab.startswith("lag 1 ") and "#" not in lab]
+    if not forms:
+        raise InputError("mode", "lag 1", f"modes present: {', '.join(labels)}")
+    return min(forms, key=lambda i: damping[i])
 
 
 def unstable_modes(labels: Sequence[str], damping: Sequence[float] | FloatArray) -> tuple[str, ...]:

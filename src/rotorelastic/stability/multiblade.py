@@ -272,9 +272,10 @@ class MultibladeResult(StabilityResult):
     """Modes of the multiblade system (see :class:`StabilityResult`; labels as the module
     says). Frequencies are in the fixed frame (per rev).
 
-    ``lag_damping`` is that of the least damped mode of the fundamental lag mode in any
-    multiblade form (``"lag 1 ..."``); ``blade_frequency`` is each mode's frequency in the
-    rotating frame (per rev; the fixed-frame one for collective and differential modes).
+    ``lag_damping`` is that of the least damped form of the fundamental lag mode
+    (``"lag 1 ..."``, ``stability.analysis.lag_mode_index``); ``blade_frequency`` is each
+    mode's frequency in the rotating frame (per rev; equal to the fixed-frame one for
+    collective and differential modes).
     """
 
     blade_frequency: FloatArray = field(default_factory=lambda: np.zeros(0))
@@ -284,17 +285,6 @@ class MultibladeResult(StabilityResult):
         return tuple(i for i, lab in enumerate(self.labels)
                      if lab.startswith(blade_mode + " ") and "#" not in lab)
 
-    @property
-    def lag_damping(self) -> float:
-        idx = self.forms("lag 1")
-        if not idx:
-            raise InputError("mode", "lag 1", f"modes present: {', '.join(self.labels)}")
-        return float(min(self.damping[i] for i in idx))
-
-    @property
-    def lag_frequency(self) -> float:
-        idx = self.forms("lag 1")
-        return float(self.frequency[min(idx, key=lambda i: self.damping[i])])
 
 
 def _forms(coords: tuple[MultibladeCoordinate, ...]) -> tuple[str, ...]:

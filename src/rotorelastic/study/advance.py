@@ -30,12 +30,13 @@ import xarray as xr
 
 from rotorelastic.config.schema import Case
 from rotorelastic.errors import InputError
-from rotorelastic.inflow import SteadyInflow
+from rotorelastic.inflow import PerturbationInflow, SteadyInflow
+from rotorelastic.inflow.dynamic import MAX_HARMONICS
 from rotorelastic.section import ShearModel
 from rotorelastic.stability.analysis import (
     StabilityMethod,
     StabilityResult,
-    mode_index,
+    lag_mode_index,
     unstable_modes,
 )
 
@@ -72,22 +73,27 @@ class StabilityPoint:
     collective: float  # rad, at 0.75 R
     cyclic_cosine: float  # rad
     cyclic_sine: float  # rad
+    dynamic_inflow: PerturbationInflow = PerturbationInflow.NONE
 
     @classmethod
     def of(cls, mu: float, ct_sigma: float, method: StabilityMethod, aero: Aerodynamics,
-           trim: TrimKind, result: StabilityResult, shaft_tilt: float, controls) -> StabilityPoint:
+           trim: TrimKind, result: StabilityResult, shaft_tilt: float, controls,
+           dynamic_inflow: PerturbationInflow = PerturbationInflow.NONE) -> StabilityPoint:
         return cls(float(mu), float(ct_sigma), method, aero, trim, tuple(result.labels),
                    tuple(float(d) for d in result.damping),
                    tuple(float(f) for f in result.frequency), float(shaft_tilt),
-                   float(controls.collective), float(controls.cosine), float(controls.sine))
+                   float(controls.collective), float(controls.cosine), float(controls.sine),
+                   dynamic_inflow)
 
     @property
     def lag_damping(self) -> float:
-        return self.damping[mode_index(self.labels, self.damping, "lag 1")]
+        """The fundamental lag mode's (its least damped multiblade form with dynamic
+        inflow)."""
+        return self.damping[lag_mode_index(self.labels, self.damping)]
 
     @property
     def lag_frequency(self) -> float:
-        return self.frequency[mode_index(self.labels, self.damping, "lag 1")]
+        return self.frequency[lag_mode_index(self.labels, self.damping)]
 
     @property
     def least_damped(self) -> int:
@@ -103,6 +109,7 @@ class StabilityPoint:
         return {
             "mu": self.mu,
             "ct_sigma": self.ct_sigma,
+            "dynamic_inflow": self.dynamic_inflow.value,
             "lag_damping_per_rev": self.lag_damping,
             "lag_frequency_per_rev": self.lag_frequency,
             "shaft_tilt_deg": float(np.rad2deg(self.shaft_tilt)),
@@ -133,16 +140,29 @@ def advance_ratio_sweep(
     shear: ShearModel | None = None,
     progress: Callable[[], None] | None = None,
     inflow: SteadyInflow | str | None = None,
+    dynamic_inflow: PerturbationInflow | str | None = None,
+    inflow_harmonics: int | None = None,
 ) -> list[StabilityPoint]:
     """Stability points over ``ct_sigma`` x ``mu`` (mu fastest), modes tracked along mu.
 
     ``trim`` defaults to propulsive with quasi-steady and wind-tunnel with unsteady
-    aerodynamics; ``inflow`` to the case's ``flight.inflow``; ``progress()`` is called
-    after each point.
+    aerodynamics; ``inflow`` to the case's ``flight.inflow``; ``dynamic_inflow`` (and the
+    Peters–He ``inflow_harmonics``) to the case's ``flight.dynamic_inflow``: with a model
+    the stability is that of the N blades coupled through its inflow states
+    (``stability.multiblade``, labels such as ``"lag 1 regressive"``); ``progress()`` is
+    called after each point.
     """
-    from rotorelastic.config.build import steady_inflow
+    from rotorelastic.config.build import perturbation_inflow, steady_inflow
 
     steady = steady_inflow(case) if inflow is None else _choice(SteadyInflow, inflow, "inflow")
+    case_dynamic, case_harmonics = perturbation_inflow(case)
+    coupled = DynamicChoice(
+        case_dynamic if dynamic_inflow is None
+        else _choice(PerturbationInflow, dynamic_inflow, "dynamic-inflow"),
+        case_harmonics if inflow_harmonics is None else int(inflow_harmonics))
+    if not 0 <= coupled.harmonics <= MAX_HARMONICS:
+        raise InputError("--inflow-harmonics", coupled.harmonics,
+                         f"an integer between 0 and {MAX_HARMONICS}")
     aero_model: Aerodynamics = _choice(Aerodynamics, aero, "aero")
     aero = aero_model
     method = _choice(StabilityMethod, method, "method")
@@ -150,10 +170,34 @@ def advance_ratio_sweep(
         TrimKind.WIND_TUNNEL if aero is Aerodynamics.UNSTEADY else TrimKind.PROPULSIVE)
     if case.rotor is None:
         raise InputError("rotor", "(missing)", "the case needs a rotor (or preset: model_rotor)")
+    if coupled.choice is not PerturbationInflow.NONE and aero is not Aerodynamics.QUASI_STEADY:
+        raise InputError("--dynamic-inflow", coupled.choice.value,
+                         "none with --aero unsteady (dynamic inflow takes quasi-steady "
+                         "section loads)")
     tick = progress or (lambda: None)
     if trim is TrimKind.PROPULSIVE:
-        return _propulsive(case, mu, ct_sigma, shear, method, tick, steady, aero_model)
-    return _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick, steady)
+        return _propulsive(case, mu, ct_sigma, shear, method, tick, steady, aero_model, coupled)
+    return _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick, steady, coupled)
+
+
+@dataclass(frozen=True)
+class DynamicChoice:
+    """The stability's inflow: a :class:`PerturbationInflow` and its Peters–He harmonics."""
+
+    choice: PerturbationInflow = PerturbationInflow.NONE
+    harmonics: int = 1
+
+    def analyse(self, rotor, equilibrium, method: StabilityMethod,
+                reference: StabilityResult | None):
+        """The modes about an equilibrium: single blade, or the coupled multiblade system."""
+        from rotorelastic.stability.equilibrium import analyse
+        from rotorelastic.stability.multiblade import dynamic_inflow_stability
+
+        model = self.choice.model()
+        if model is None:
+            return analyse(rotor, equilibrium, method, reference)[1]
+        return dynamic_inflow_stability(rotor, equilibrium, model, method,
+                                        harmonics=self.harmonics).result
 
 
 def stability_point(
@@ -166,6 +210,8 @@ def stability_point(
     method: StabilityMethod | str = StabilityMethod.FLOQUET,
     shear: ShearModel | None = None,
     inflow: SteadyInflow | str | None = None,
+    dynamic_inflow: PerturbationInflow | str | None = None,
+    inflow_harmonics: int | None = None,
 ) -> StabilityPoint:
     """The modes of the case's rotor at one flight condition: trim, then stability.
 
@@ -179,7 +225,8 @@ def stability_point(
             raise InputError("ct_sigma", None, "give C_T/sigma or the case's flight.ct_sigma")
         ct_sigma = case.flight.ct_sigma
     return advance_ratio_sweep(case, [mu], [ct_sigma], aero=aero, trim=trim, method=method,
-                               shear=shear, inflow=inflow)[0]
+                               shear=shear, inflow=inflow, dynamic_inflow=dynamic_inflow,
+                               inflow_harmonics=inflow_harmonics)[0]
 
 
 def _choice(kind, value, name: str):
@@ -199,8 +246,9 @@ def _settings(steady: SteadyInflow):
 
 
 def _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick,
-                 steady: SteadyInflow = SteadyInflow.DREES) -> list[StabilityPoint]:
-    from rotorelastic.stability.equilibrium import analyse, drag_shaft_tilt
+                 steady: SteadyInflow = SteadyInflow.DREES,
+                 coupled: DynamicChoice = DynamicChoice()) -> list[StabilityPoint]:
+    from rotorelastic.stability.equilibrium import drag_shaft_tilt
     from rotorelastic.stability.trimmed import trimmed_equilibrium
     from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option, unsteady_trim
     from rotorelastic.study.analyses import stability_rotor
@@ -226,10 +274,10 @@ def _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick,
                 solution = trim_rotor(rotor, float(m), target, _settings(steady),
                                       initial=initial)
                 eq = trimmed_equilibrium(solution)
-                _, res = analyse(rotor, eq, method, reference)
+                res = coupled.analyse(rotor, eq, method, reference)
             initial, reference = solution.variable_history[-1], res
             points.append(StabilityPoint.of(m, cts, method, aero, TrimKind.WIND_TUNNEL, res,
-                                            tilt, eq.controls))
+                                            tilt, eq.controls, coupled.choice))
             _done(points[-1], start)
             tick()
     return points
@@ -237,10 +285,14 @@ def _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick,
 
 def _propulsive(case, mu, ct_sigma, shear, method, tick,
                 steady: SteadyInflow = SteadyInflow.DREES,
-                aero: Aerodynamics = Aerodynamics.QUASI_STEADY) -> list[StabilityPoint]:
+                aero: Aerodynamics = Aerodynamics.QUASI_STEADY,
+                coupled: DynamicChoice = DynamicChoice()) -> list[StabilityPoint]:
     from rotorelastic.config.vehicle import build_vehicle
     from rotorelastic.stability.trimmed import trimmed_stability
     from rotorelastic.study.analyses import stability_rotor
+
+    if coupled.choice is not PerturbationInflow.NONE:
+        return _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady, coupled)
 
     if aero is Aerodynamics.UNSTEADY:
         return _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady)
@@ -262,6 +314,41 @@ def _propulsive(case, mu, ct_sigma, shear, method, tick,
             points.append(StabilityPoint.of(m, cts, method, Aerodynamics.QUASI_STEADY,
                                             TrimKind.PROPULSIVE, res, tr.shaft_tilt,
                                             tr.controls))
+            _done(points[-1], start)
+            tick()
+    return points
+
+
+def _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady: SteadyInflow,
+                        coupled: DynamicChoice) -> list[StabilityPoint]:
+    """Propulsive trim, then the multiblade stability with dynamic inflow about it; in
+    hover a thrust trim at zero tilt."""
+    from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO, trimmed_equilibrium
+    from rotorelastic.study.analyses import stability_rotor
+    from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
+    from rotorelastic.trim import trim as trim_rotor
+
+    if case.vehicle is None:
+        raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
+    rotor = stability_rotor(case, shear)
+    vehicle = build_vehicle(case)
+    points = []
+    for cts in ct_sigma:
+        initial: np.ndarray | None = None
+        for m in mu:
+            start = time.perf_counter()
+            hover = float(m) < HOVER_ADVANCE_RATIO
+            target = WindTunnelTrim(float(cts), 0.0) if hover else PropulsiveTrim(vehicle,
+                                                                                   float(cts))
+            size = 3 if hover else 7
+            guess = initial if initial is not None and len(initial) == size else None
+            tr = trim_rotor(rotor, float(m), target, _settings(steady), initial=guess)
+            res = coupled.analyse(rotor, trimmed_equilibrium(tr), method, None)
+            initial = tr.variable_history[-1] if len(tr.variable_history) else None
+            points.append(StabilityPoint.of(m, cts, method, Aerodynamics.QUASI_STEADY,
+                                            TrimKind.PROPULSIVE, res, tr.shaft_tilt,
+                                            tr.controls, coupled.choice))
             _done(points[-1], start)
             tick()
     return points

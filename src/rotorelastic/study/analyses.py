@@ -24,14 +24,16 @@ from rotorelastic.config import (
     override,
     read_case_data,
 )
-from rotorelastic.config.build import steady_inflow
+from rotorelastic.config.build import perturbation_inflow, steady_inflow
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
+from rotorelastic.inflow import PerturbationInflow
 from rotorelastic.modes import rotating_modes
 from rotorelastic.rotor import AxialTreatment
 from rotorelastic.section import ShearModel
 from rotorelastic.stability.analysis import StabilityMethod
 from rotorelastic.stability.linearize import ModeCounts, select_modes
+from rotorelastic.stability.multiblade import dynamic_inflow_stability
 from rotorelastic.stability.trimmed import trimmed_stability
 from rotorelastic.study.design import fundamental_frequencies
 from rotorelastic.trim import TrimSettings
@@ -157,10 +159,14 @@ def stability_point(params: Mapping[str, Any]) -> dict[str, Any]:
     ``lag_damping_per_rev``, ``lag_frequency_per_rev`` (positive damping = stable), then
     ``<label>_damping_per_rev`` and ``<label>_frequency_per_rev`` of every mode
     (``flap_1``, ``torsion_1``, ...), and the trim (``collective_deg``, ``cyclic_cosine_deg``,
-    ``cyclic_sine_deg``, ``shaft_tilt_deg``, ``trim_iterations``). A trim that fails raises
-    (``TrimError``), which the sweep records as a failed point.
+    ``cyclic_sine_deg``, ``shaft_tilt_deg``, ``trim_iterations``). ``dynamic_inflow``
+    (none, pitt-peters, peters-he; default the case's) and ``inflow_harmonics`` couple the
+    blades through the inflow states (``stability.multiblade``; labels such as
+    ``lag_1_regressive``). A trim that fails raises (``TrimError``), which the sweep
+    records as a failed point.
     """
-    case = _case(params, {"preset", "layup", "shear", "mu", "ct_sigma", "method"})
+    case = _case(params, {"preset", "layup", "shear", "mu", "ct_sigma", "method",
+                          "dynamic_inflow", "inflow_harmonics"})
     if "mu" not in params:
         raise InputError("sweep parameter", "mu", "the stability analysis needs mu")
     ct_sigma = params.get("ct_sigma", case.flight.ct_sigma if case.flight else None)
@@ -175,9 +181,20 @@ def stability_point(params: Mapping[str, Any]) -> dict[str, Any]:
     point = trimmed_stability(rotor, build_vehicle(case), float(ct_sigma), float(params["mu"]),
                               method, settings)
     res, tr = point.result, point.trim
+    choice, harmonics = perturbation_inflow(case)
+    try:
+        choice = PerturbationInflow(params.get("dynamic_inflow", choice.value))
+    except ValueError:
+        raise InputError("dynamic_inflow", params["dynamic_inflow"],
+                         "none, pitt-peters or peters-he") from None
+    model = choice.model()
+    if model is not None:
+        res = dynamic_inflow_stability(
+            rotor, point.equilibrium, model, method,
+            harmonics=int(params.get("inflow_harmonics", harmonics))).result
     out: dict[str, Any] = {
-        "lag_damping_per_rev": point.lag_damping,
-        "lag_frequency_per_rev": point.lag_frequency,
+        "lag_damping_per_rev": res.lag_damping,
+        "lag_frequency_per_rev": res.lag_frequency,
     }
     for label, d, f in zip(res.labels, res.damping, res.frequency, strict=True):
         out.setdefault(f"{_key(label)}_damping_per_rev", float(d))
