@@ -15,7 +15,8 @@ import pytest
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.rotor import expand, modal_force
-from rotorelastic.stability.trimmed import trimmed_stability
+from rotorelastic.stability.multiblade import dynamic_inflow_stability
+from rotorelastic.stability.trimmed import trimmed_equilibrium, trimmed_stability
 from rotorelastic.study.analyses import stability_rotor
 from rotorelastic.trim import PropulsiveTrim, trim
 
@@ -72,3 +73,27 @@ def test_trimmed_stability_point_mu035(benchmark, model):
     benchmark.extra_info["lag_damping_per_rev"] = point.lag_damping
     benchmark.extra_info["blade_responses"] = point.trim.response_evaluations
     assert point.lag_damping > 0
+
+
+def _dynamic_inflow_point(rotor, vehicle):
+    point = trim(rotor, MU, PropulsiveTrim(vehicle, CT_SIGMA))
+    return dynamic_inflow_stability(rotor, trimmed_equilibrium(point))
+
+
+def test_trimmed_point_with_dynamic_inflow_mu035(benchmark, model):
+    """Trim, then the four blades and the three Pitt–Peters states in multiblade
+    coordinates (linearization, inflow channels, Floquet over a blade passage)."""
+    rotor, vehicle, _ = model
+    dyn = benchmark.pedantic(_dynamic_inflow_point, args=(rotor, vehicle), rounds=3,
+                             warmup_rounds=1)
+    benchmark.extra_info["lag_damping_per_rev"] = dyn.lag_damping
+    benchmark.extra_info["states"] = dyn.system.system.size
+    assert dyn.lag_damping > 0
+
+
+def test_dynamic_inflow_stability_mu035(benchmark, model):
+    """The multiblade stability with Pitt–Peters inflow alone, about a kept trim."""
+    rotor, _, point = model
+    dyn = benchmark.pedantic(dynamic_inflow_stability, args=(rotor, point.equilibrium),
+                             rounds=3, warmup_rounds=1)
+    assert dyn.lag_damping > 0

@@ -44,7 +44,7 @@ from rotorelastic.inflow.dynamic import (
     pitt_peters_steady,
 )
 from rotorelastic.rotor import Controls, Flight, build_rotor
-from rotorelastic.rotor.inflow import inflow_channels, inflow_coupling, steady_mass_flow
+from rotorelastic.rotor.inflow import inflow_coupling, inflow_linearization, steady_mass_flow
 from rotorelastic.section import SectionMass, SectionProperties
 from rotorelastic.stability.analysis import StabilityMethod
 from rotorelastic.stability.equilibrium import periodic_equilibrium
@@ -133,7 +133,8 @@ def test_quasi_steady_inflow_gives_the_reduced_lock_number(gamma, nu):
     quasi = dataclasses.replace(coupling, dynamics=dataclasses.replace(dyn, mass=1e-9 * dyn.mass))
     blade = linearize(rotor, eq.controls, eq.flight, eq.response, samples=8)
     r, rd = eq.response.evaluate(blade.psi)
-    channels = inflow_channels(rotor, eq.controls, eq.flight, blade.psi, r, rd, quasi.shapes)
+    *_, channels = inflow_linearization(rotor, eq.controls, eq.flight, blade.psi, r, rd,
+                                        quasi.shapes)
     res = multiblade_stability(multiblade_system(rotor, blade, channels, quasi),
                                StabilityMethod.CONSTANT)
     lam = math.sqrt(ct / 2)

@@ -7,7 +7,8 @@
 * Blade b + 1 at psi is blade b at psi + 2 pi / N: A(psi + 2 pi / N) = D A(psi) D, D the
   sign of the differential coordinate (the property the Floquet analysis over one blade
   passage rests on).
-* The inflow channels equal differences of the seam's own functions: the modal force
+* The inflow channels equal central differences of the seam's own functions (the channels
+  are forward differences, step 1e-7, alongside the blade's tangents): the modal force
   (``rotor.modal_force``, with its nonlinear axial condensation) under a shifted inflow, and
   the aerodynamic load integrals of states expanded by ``rotor.expand``.
 * Multiblade coupling made explicit: in hover, Pitt–Peters's states reach only the
@@ -28,7 +29,8 @@ from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
 from rotorelastic.inflow.dynamic import InflowModel
 from rotorelastic.rotor import aero_loads, expand, modal_force
-from rotorelastic.rotor.inflow import _ShiftedInflow, inflow_channels, steady_mass_flow
+from rotorelastic.rotor.inflow import _ShiftedInflow, inflow_linearization, steady_mass_flow
+from rotorelastic.rotor.jacobian import tangent_jacobian
 from rotorelastic.stability.analysis import StabilityMethod, stability
 from rotorelastic.stability.linearize import linearize
 from rotorelastic.stability.multiblade import (
@@ -118,7 +120,11 @@ def test_channels_equal_differences_of_the_seam(rotor, points):
     psi = np.array([0.4, 2.0, 4.1])
     r, rd = eq.response.evaluate(psi)
     uniform = (lambda x: np.ones_like(x),)
-    ch = inflow_channels(rotor, controls, flight, psi, r, rd, uniform)
+    k, c, ch = inflow_linearization(rotor, controls, flight, psi, r, rd, uniform)
+    # the blade's own tangents are the stability analysis's (one shared evaluation)
+    k_ref, c_ref = tangent_jacobian(rotor, controls, flight)(psi, r, rd)
+    np.testing.assert_allclose(k, k_ref, rtol=0, atol=1e-12 * np.abs(k_ref).max())
+    np.testing.assert_allclose(c, c_ref, rtol=0, atol=1e-12 * np.abs(c_ref).max())
     h = 1e-6
     model = rotor.beam
     radius = model.blade.hub_length / model.blade.radius + model.geometry[:, 0].reshape(
@@ -129,8 +135,10 @@ def test_channels_equal_differences_of_the_seam(rotor, points):
         shifted = dataclasses.replace(
             flight, inflow=_ShiftedInflow(flight.inflow, np.full((3, *radius.shape), sign * h)))
         g.append(modal_force(rotor, controls, shifted)(psi, r, rd))
+    # forward differences of step 1e-7 (those of the blade's own aerodynamic tangents):
+    # truncation ~1e-7 of the largest entry
     np.testing.assert_allclose(ch.forcing[:, :, 0], (g[0] - g[1]) / (2 * h),
-                               rtol=1e-6, atol=1e-8 * np.abs(ch.forcing).max())
+                               rtol=0, atol=1e-6 * np.abs(ch.forcing).max())
 
     # load integrals: states expanded by the seam (nonlinear axial condensation)
     def thrust(rr, rrd):

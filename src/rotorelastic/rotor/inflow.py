@@ -15,14 +15,14 @@ holds this description for Pitt–Peters (shapes 1 and r: lambda_0, lambda_1s r 
 lambda_1c r cos psi; loads C_T, C_L, C_M) and for Peters–He (the shapes phi_j^r and the
 generalized loads tau_j^r).
 
-:func:`inflow_channels` linearizes one blade about its periodic equilibrium in the
+:func:`inflow_linearization` linearizes one blade about its periodic equilibrium in the
 directions the coupling needs: the modal force's derivative with respect to an inflow of
 each radial shape (at fixed blade motion), and the derivatives of the load integrals
 int F f_k dr with respect to the modal coordinates, their rates and the inflow shapes.
 The blade's own stiffness and damping tangents come from ``rotor.jacobian``; the
 directions of the modal perturbations are its physical ones (the axial DOF follow
-through their linearized condensation), and the aerodynamic loads are differenced
-centrally in each direction.
+through their linearized condensation), and the aerodynamic loads are differenced forward
+in each direction, in the same evaluation as the blade's own aerodynamic tangents.
 
 Units: loads F by m0 Omega^2 R (per unit span), radius by R, inflow by Omega R; the
 coupling's constants include the rotor's nondimensional air density, so that q is in the
@@ -51,8 +51,12 @@ from rotorelastic.inflow.dynamic import (
     peters_he_shape,
     peters_he_states,
 )
-from rotorelastic.rotor.jacobian import structural_tangents
-from rotorelastic.rotor.model import BladeState, Controls, Flight, RotorModel, aero_loads
+from rotorelastic.rotor.jacobian import (
+    directional_aero_loads,
+    modal_directions,
+    structural_tangents,
+)
+from rotorelastic.rotor.model import Controls, Flight, RotorModel
 
 FloatArray = NDArray[np.float64]
 Shape = Callable[[NDArray], NDArray]
@@ -232,7 +236,7 @@ class InflowChannels:
     loads_inflow: FloatArray
 
 
-def inflow_channels(
+def inflow_linearization(
     rotor: RotorModel,
     controls: Controls,
     flight: Flight,
@@ -240,66 +244,63 @@ def inflow_channels(
     r: ArrayLike,
     rd: ArrayLike,
     shapes: tuple[Shape, ...],
-    step: float = 1e-6,
-) -> InflowChannels:
-    """The blade's couplings to inflows of the given radial shapes at states (r, r').
+    step: float = 1e-7,
+) -> tuple[FloatArray, FloatArray, InflowChannels]:
+    """The blade's tangents (dg/dr, dg/dr') and its inflow channels, in one evaluation.
 
     ``r`` and ``rd`` (ns, n) are the equilibrium's modal coordinates and rates at ``psi``.
-
-    Central differences of the aerodynamic loads (step ``step`` in the modal coordinates
-    and in the inflow amplitudes; truncation ~ step^2) in the physical directions of the
-    tangent linearization.
+    The tangents are ``rotor.jacobian.tangent_jacobian``'s (the same directions, step and
+    forward differences of the aerodynamic loads); the channels add the inflow shapes as
+    further directions (at fixed blade motion, the inflow raised by ``step`` f_k(r)), and
+    the load integrals int F f_k dr are differenced in all of them.
     """
     azimuth = np.atleast_1d(np.asarray(psi, dtype=float))
     coords = np.atleast_2d(np.asarray(r, dtype=float))
     rates = np.atleast_2d(np.asarray(rd, dtype=float))
-    *_, state, _, _, g_q, e_d, w_q = structural_tangents(rotor, controls, azimuth, coords, rates)
+    *_, state, k_s, c_s, g_q, e_d, w_q = structural_tangents(rotor, controls, azimuth,
+                                                             coords, rates)
     nq, n = coords.shape
     nf = len(shapes)
     model = rotor.beam
     x = model.geometry[:, 0].reshape(model.weights.shape)
     radius = model.blade.hub_length / model.blade.radius + x
     f = np.stack([np.broadcast_to(s(radius), radius.shape) for s in shapes])  # (nf, ne, ng)
-    # directions: dr_k, dr'_k (physical maps of the tangent), then the inflow shapes
-    dq = np.concatenate([g_q, e_d, np.zeros((nq, state.q.shape[1], nf))], axis=2)
-    dqd = np.concatenate([w_q, g_q, np.zeros((nq, state.q.shape[1], nf))], axis=2)
-    dq, dqd = np.transpose(dq, (0, 2, 1)), np.transpose(dqd, (0, 2, 1))  # (nq, nd_dir, nd)
+    dq, dqd = modal_directions(g_q, e_d, w_q)
+    nd = dq.shape[-1]
+    dq = np.concatenate([dq, np.zeros((nq, nf, nd))], axis=1)
+    dqd = np.concatenate([dqd, np.zeros((nq, nf, nd))], axis=1)
     n_dir = 2 * n + nf
-    lam = np.zeros((nq, n_dir, *radius.shape))
-    lam[:, 2 * n:] = f[None]
-    sides = []
-    for sign in (1.0, -1.0):
-        shape = (nq, n_dir)
-        pert = BladeState(
-            psi=np.broadcast_to(azimuth[:, None], shape).ravel(),
-            q=(state.q[:, None, :] + sign * step * dq).reshape(nq * n_dir, -1),
-            qd=(state.qd[:, None, :] + sign * step * dqd).reshape(nq * n_dir, -1),
-            qdd=np.zeros((nq * n_dir, state.q.shape[1])),
-            pitch=np.broadcast_to(state.pitch[:, None], shape).ravel(),
-        )
-        shifted = _ShiftedInflow(flight.inflow, sign * step * lam.reshape(nq * n_dir,
-                                                                          *radius.shape))
-        loads = aero_loads(rotor, controls, dataclasses.replace(flight, inflow=shifted), pert)
-        modal = generalized_load(model, loads.field_loads) @ rotor.basis  # (nq n_dir, n)
-        weight = rotor.aero_weight
-        assert weight is not None  # set in RotorModel.__post_init__
-        fz = loads.section.force_rotating[..., 2] * weight * model.weights  # (nq n_dir, ne, ng)
-        integrals = np.einsum("peg,keg->pk", fz, f)  # (nq n_dir, nf)
-        sides.append((modal.reshape(nq, n_dir, n), integrals.reshape(nq, n_dir, nf)))
-    d_modal = (sides[0][0] - sides[1][0]) / (2 * step)  # (nq, n_dir, n)
-    d_int = (sides[0][1] - sides[1][1]) / (2 * step)  # (nq, n_dir, nf)
+    shift = np.zeros((nq, 1 + n_dir, *radius.shape))
+    shift[:, 1 + 2 * n:] = step * f[None]
+    # the batch is (base instants, then instant-major directions): order the shifts alike
+    shift = np.concatenate([shift[:, 0], shift[:, 1:].reshape(nq * n_dir, *radius.shape)])
+    batch_flight = dataclasses.replace(flight, inflow=_ShiftedInflow(flight.inflow, shift))
+    loads = directional_aero_loads(rotor, controls, flight, state, dq, dqd, step,
+                                   flight_of_batch=batch_flight)
+    modal = generalized_load(model, loads.field_loads) @ rotor.basis
+    d_modal = (modal[nq:].reshape(nq, n_dir, n) - modal[:nq, None, :]) / step
+    weight = rotor.aero_weight
+    assert weight is not None  # set in RotorModel.__post_init__
+    fz = loads.section.force_rotating[..., 2] * weight * model.weights
+    integrals = np.einsum("peg,keg->pk", fz, f)
+    d_int = (integrals[nq:].reshape(nq, n_dir, nf) - integrals[:nq, None, :]) / step
     # g = internal - aerodynamic modal load
-    forcing = -np.transpose(d_modal[:, 2 * n:, :], (0, 2, 1))
-    loads_r = np.transpose(d_int[:, :n, :], (0, 2, 1))
-    loads_rd = np.transpose(d_int[:, n:2 * n, :], (0, 2, 1))
-    loads_inflow = np.transpose(d_int[:, 2 * n:, :], (0, 2, 1))
-    return InflowChannels(azimuth, forcing, loads_r, loads_rd, loads_inflow)
+    k = k_s - np.transpose(d_modal[:, :n], (0, 2, 1))
+    c = c_s - np.transpose(d_modal[:, n:2 * n], (0, 2, 1))
+    channels = InflowChannels(
+        azimuth,
+        forcing=-np.transpose(d_modal[:, 2 * n:], (0, 2, 1)),
+        loads_r=np.transpose(d_int[:, :n], (0, 2, 1)),
+        loads_rd=np.transpose(d_int[:, n:2 * n], (0, 2, 1)),
+        loads_inflow=np.transpose(d_int[:, 2 * n:], (0, 2, 1)),
+    )
+    return k, c, channels
 
 
 __all__ = [
     "InflowChannels",
     "InflowCoupling",
-    "inflow_channels",
     "inflow_coupling",
+    "inflow_linearization",
     "steady_mass_flow",
 ]

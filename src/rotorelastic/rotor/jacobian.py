@@ -38,6 +38,7 @@ from numpy.typing import NDArray
 from rotorelastic.beam import assemble
 from rotorelastic.beam.model import formed, generalized_load
 from rotorelastic.rotor.model import (
+    AeroLoads,
     AxialTreatment,
     BladeState,
     Controls,
@@ -125,28 +126,10 @@ def tangent_jacobian(
     def jac(psi: NDArray, r: NDArray, rd: NDArray) -> tuple[FloatArray, FloatArray]:
         psi, r, rd, state, k_s, c_s, g_q, e_d, w_q = structural_tangents(
             rotor, controls, psi, r, rd)
-        nq, n = r.shape
-        # aerodynamic loads in 2n directions (+ and -):
-        # (dq, dqd) = (G_q e_k, W_q e_k) for dr_k, (E_d e_k, G_q e_k) for dr'_k
-        dq = np.concatenate([g_q, e_d], axis=2)  # (nq, nd, 2n)
-        dqd = np.concatenate([w_q, g_q], axis=2)
-        dq = np.transpose(dq, (0, 2, 1))  # (nq, 2n, nd)
-        dqd = np.transpose(dqd, (0, 2, 1))
-        qq = state.q[:, None, :] + step * dq  # (nq, 2n, nd)
-        qqd = state.qd[:, None, :] + step * dqd
-        shape = (nq, 2 * n)
-        nd = qq.shape[-1]
-        pert = BladeState(
-            psi=np.concatenate([psi, np.broadcast_to(psi[:, None], shape).ravel()]),
-            q=np.concatenate([state.q, qq.reshape(-1, nd)]),
-            qd=np.concatenate([state.qd, qqd.reshape(-1, nd)]),
-            qdd=np.zeros((nq * (2 * n + 1), nd)),
-            pitch=np.concatenate([state.pitch,
-                                  np.broadcast_to(state.pitch[:, None], shape).ravel()]),
-        )
-        fl = aero_loads(rotor, controls, flight, pert).field_loads
-        load = generalized_load(rotor.beam, fl) @ rotor.basis  # (nq (2n + 1), n)
-        base, load = load[:nq], load[nq:].reshape(*shape, n)
+        n = r.shape[1]
+        loads = directional_aero_loads(rotor, controls, flight, state, *modal_directions(
+            g_q, e_d, w_q), step)
+        base, load = _modal_aero(rotor, loads, len(psi), 2 * n)
         dload = (load - base[:, None, :]) / step  # (nq, 2n, n): d(modal aero load)/d direction
         k_a = np.transpose(dload[:, :n, :], (0, 2, 1))
         c_a = np.transpose(dload[:, n:, :], (0, 2, 1))
@@ -155,4 +138,49 @@ def tangent_jacobian(
     return jac
 
 
-__all__ = ["tangent_jacobian"]
+def modal_directions(g_q: NDArray, e_d: NDArray, w_q: NDArray) -> tuple[NDArray, NDArray]:
+    """(dq, dq') (nq, 2n, nd) of unit perturbations of r_k, then r'_k, from the maps of
+    :func:`structural_tangents`: (G_q e_k, W_q e_k) for dr_k, (E_d e_k, G_q e_k) for dr'_k."""
+    dq = np.concatenate([g_q, e_d], axis=2)  # (nq, nd, 2n)
+    dqd = np.concatenate([w_q, g_q], axis=2)
+    return np.transpose(dq, (0, 2, 1)), np.transpose(dqd, (0, 2, 1))
+
+
+def directional_aero_loads(rotor: RotorModel, controls: Controls, flight: Flight,
+                           state: BladeState, dq: NDArray, dqd: NDArray, step: float,
+                           flight_of_batch: Flight | None = None) -> AeroLoads:
+    """Aerodynamic loads at the instants' states and at ``step`` along each direction.
+
+    The batch is the nq base instants, then (nq, n_dir) perturbed ones (``dq``, ``dqd``:
+    (nq, n_dir, nd)); ``flight_of_batch`` replaces ``flight`` for the whole batch (e.g. an
+    inflow that differs per evaluated point).
+    """
+    nq, n_dir, nd = dq.shape
+    shape = (nq, n_dir)
+    qq = state.q[:, None, :] + step * dq
+    qqd = state.qd[:, None, :] + step * dqd
+    pert = BladeState(
+        psi=np.concatenate([state.psi, np.broadcast_to(state.psi[:, None], shape).ravel()]),
+        q=np.concatenate([state.q, qq.reshape(-1, nd)]),
+        qd=np.concatenate([state.qd, qqd.reshape(-1, nd)]),
+        qdd=np.zeros((nq * (n_dir + 1), nd)),
+        pitch=np.concatenate([state.pitch,
+                              np.broadcast_to(state.pitch[:, None], shape).ravel()]),
+    )
+    return aero_loads(rotor, controls, flight if flight_of_batch is None else flight_of_batch,
+                      pert)
+
+
+def _modal_aero(rotor: RotorModel, loads: AeroLoads, nq: int, n_dir: int):
+    """The modal aerodynamic loads of a :func:`directional_aero_loads` batch: base (nq, n)
+    and perturbed (nq, n_dir, n)."""
+    load = generalized_load(rotor.beam, loads.field_loads) @ rotor.basis
+    return load[:nq], load[nq:].reshape(nq, n_dir, -1)
+
+
+__all__ = [
+    "directional_aero_loads",
+    "modal_directions",
+    "structural_tangents",
+    "tangent_jacobian",
+]

@@ -76,8 +76,8 @@ from rotorelastic.rotor import RotorModel
 from rotorelastic.rotor.inflow import (
     InflowChannels,
     InflowCoupling,
-    inflow_channels,
     inflow_coupling,
+    inflow_linearization,
     steady_mass_flow,
 )
 from rotorelastic.stability.analysis import (
@@ -88,7 +88,11 @@ from rotorelastic.stability.analysis import (
 )
 from rotorelastic.stability.equilibrium import Equilibrium
 from rotorelastic.stability.floquet import transition_matrix_magnus
-from rotorelastic.stability.linearize import PeriodicLinearSystem, linearize
+from rotorelastic.stability.linearize import (
+    PeriodicLinearSystem,
+    first_order,
+    system_from_matrices,
+)
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -518,13 +522,13 @@ def dynamic_inflow_stability(
         Azimuths per rev, rounded up to a multiple of 2 N.
     """
     ns = multiblade_samples(samples, rotor.blades)
-    blade = linearize(rotor, equilibrium.controls, equilibrium.flight, equilibrium.response,
-                      samples=ns)
     coupling = inflow_coupling(rotor, model, steady_mass_flow(equilibrium.flight), harmonics,
                                max_radial)
-    r, rd = equilibrium.response.evaluate(blade.psi)
-    channels = inflow_channels(rotor, equilibrium.controls, equilibrium.flight, blade.psi, r,
-                               rd, coupling.shapes)
+    psi = np.arange(ns) * 2 * np.pi / ns
+    r, rd = equilibrium.response.evaluate(psi)
+    k, c, channels = inflow_linearization(rotor, equilibrium.controls, equilibrium.flight,
+                                          psi, r, rd, coupling.shapes)
+    blade = system_from_matrices(rotor, psi, first_order(rotor.modal_mass, k, c))
     system = multiblade_system(rotor, blade, channels, coupling)
     return DynamicInflowStability(blade, coupling, system, multiblade_stability(system, method))
 
