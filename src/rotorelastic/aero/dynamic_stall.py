@@ -122,6 +122,8 @@ from rotorelastic.aero.indicial import (
     attached_flow_channels,
 )
 from rotorelastic.aero.indicial import STATE_NAMES as ATTACHED_STATE_NAMES
+from rotorelastic.aero.kinematics import SectionKinematics
+from rotorelastic.aero.loads import SectionGeometry, SectionLoads, _assemble, _forward
 from rotorelastic.errors import InputError
 
 FloatArray = NDArray[np.float64]
@@ -370,6 +372,7 @@ def static_separation(
     mach: float,
     constants: StallConstants | None = None,
     dynamic_stall: bool = True,
+    from_lift: bool = False,
 ) -> StaticSeparation:
     """Separation point, centre-of-pressure fit and residuals from an airfoil's static curves.
 
@@ -384,6 +387,11 @@ def static_separation(
     dynamic_stall : bool
         Leading-edge separation and vortex shedding are wanted: the static c_n must then
         have a stall (a maximum within 40 deg of zero lift).
+    from_lift : bool
+        Invert Kirchhoff's relation on the static lift c_l instead of the normal force
+        c_n (the rotor's convention, where the attached-flow normal force is applied as
+        lift; :func:`stall_tables`). The "normal force" arrays and residuals are then of
+        c_l.
 
     Raises
     ------
@@ -406,7 +414,7 @@ def static_separation(
     x = np.radians(GRID_STEP_DEG) * np.arange(-n_half, n_half + 1)  # alpha - alpha0
     alpha = a0 + x
     cl, cd, cm = (np.asarray(v, dtype=float) for v in airfoil.coefficients(alpha, m))
-    cn = cl * np.cos(alpha) + cd * np.sin(alpha)
+    cn = cl if from_lift else cl * np.cos(alpha) + cd * np.sin(alpha)
     cc = cl * np.sin(alpha) - cd * np.cos(alpha)
 
     # invert C_N = C_Nalpha x ((1 + sqrt f)/2)^2 for f, clipped to [0, 1]
@@ -793,3 +801,412 @@ class KirchhoffAirfoil:
     def aerodynamic_centre(self, mach: ArrayLike) -> FloatArray:
         """x_ac = 1/4 - K0 (chord fraction)."""
         return np.full_like(np.asarray(mach, dtype=float), 0.25 - self.k0)
+
+
+# --------------------------------------------------------------------------------------
+# Dynamic stall along a periodic (rotor) time history
+# --------------------------------------------------------------------------------------
+
+STALL_TABLE_MACH: tuple[float, ...] = tuple(round(0.05 * k, 2) for k in range(20))
+"""Mach numbers (0 to 0.95) of the static tables :func:`stall_tables` builds."""
+
+_ROUND_OFF = 1e-12
+"""Separation points within this of 1 and residuals below it are the inversion's
+round-off of an exactly linear lift curve, flushed to 1 and 0."""
+
+
+@dataclass(frozen=True)
+class StallTables:
+    """Static separation tables of one airfoil against Mach number, in the rotor's
+    convention (Kirchhoff's relation inverted on the static lift, ``from_lift=True``).
+
+    Attributes
+    ----------
+    mach : ndarray (nm,)
+        Equally spaced Mach numbers (-).
+    x : ndarray (na,)
+        Equally spaced angles from zero lift, alpha - alpha0 (rad), -90..90 deg.
+    separation_point, lift_residual, moment_residual : ndarray (nm, na)
+        f, dC_L = c_l - C_Lalpha x K_N(f), dC_M (the centre-of-pressure residual) (-).
+    k1, k2 : ndarray (nm,)
+        Centre-of-pressure coefficients per Mach number (chord fractions).
+    stall_angle : float
+        Stall angle from zero lift at the lowest Mach number (rad).
+    constants : StallConstants
+        The separated-flow constants the tables go with.
+    """
+
+    mach: FloatArray
+    x: FloatArray
+    separation_point: FloatArray
+    lift_residual: FloatArray
+    moment_residual: FloatArray
+    k1: FloatArray
+    k2: FloatArray
+    stall_angle: float
+    constants: StallConstants
+
+    def _weights(self, grid: FloatArray, v: FloatArray) -> tuple[NDArray[np.int_], FloatArray]:
+        step = grid[1] - grid[0]
+        t = np.clip((v - grid[0]) / step, 0.0, grid.size - 1.0)
+        i = np.minimum(t.astype(int), grid.size - 2)
+        return i, t - i
+
+    def lookup(self, table: FloatArray, mach: ArrayLike, x: ArrayLike) -> FloatArray:
+        """Bilinear interpolation of a (nm, na) table at (mach, x), held at the ends."""
+        m, xx = np.broadcast_arrays(np.asarray(mach, float), np.asarray(x, float))
+        im, wm = self._weights(self.mach, m)
+        ix, wx = self._weights(self.x, xx)
+        lo = table[im, ix] * (1.0 - wx) + table[im, ix + 1] * wx
+        hi = table[im + 1, ix] * (1.0 - wx) + table[im + 1, ix + 1] * wx
+        return lo * (1.0 - wm) + hi * wm
+
+    def per_mach(self, values: FloatArray, mach: ArrayLike) -> FloatArray:
+        """Linear interpolation of a per-Mach quantity (nm,)."""
+        return np.interp(np.asarray(mach, float), self.mach, values)
+
+    def critical_normal_force(self, mach: ArrayLike) -> FloatArray:
+        """C_N1(M) (-)."""
+        c = self.constants.critical_normal_force
+        return np.interp(np.asarray(mach, float), c.mach, c.value)
+
+
+def stall_tables(
+    airfoil: Airfoil,
+    constants: StallConstants | None = None,
+    mach: tuple[float, ...] = STALL_TABLE_MACH,
+    where: str = "airfoil",
+) -> StallTables:
+    """The static tables of a rotor's airfoil for :func:`periodic_stall`.
+
+    Parameters
+    ----------
+    airfoil : Airfoil
+        One airfoil for the whole span (analytic or C81 table).
+    constants : StallConstants, optional
+        Default NACA 0012 (L-B 1989).
+    mach : tuple of float
+        Equally spaced Mach numbers of the tables (-).
+    where : str
+        The field named in the error (the caller's path to the airfoil).
+
+    Raises
+    ------
+    InputError
+        The airfoil's static lift has no stall (no maximum within ``STALL_SEARCH_DEG`` of
+        zero lift at the lowest table Mach number: an analytic airfoil, lift linear up to
+        90 deg), or the airfoil changes along the span.
+    """
+    c = StallConstants() if constants is None else constants
+    if hasattr(airfoil, "airfoils") and hasattr(airfoil, "weights"):
+        raise InputError(where, type(airfoil).__name__,
+                         "one airfoil along the span for dynamic stall (spanwise airfoils "
+                         "are not supported by the dynamic-stall option)")
+    m = np.asarray(mach, float)
+    if m.ndim != 1 or m.size < 2 or np.any(np.abs(np.diff(m) - (m[1] - m[0])) > 1e-9):
+        raise InputError("stall.mach", m.tolist(), "at least two equally spaced Mach numbers")
+    rows = [static_separation(airfoil, float(mk), c, dynamic_stall=False, from_lift=True)
+            for mk in m]
+    if rows[0].stall_angle is None:
+        raise InputError(
+            where,
+            getattr(airfoil, "name", type(airfoil).__name__),
+            f"an airfoil whose static lift c_l(alpha) stalls (has a maximum within "
+            f"{STALL_SEARCH_DEG:g} deg of zero lift; at M = {m[0]:g} this one rises "
+            "monotonically, as an analytic airfoil's linear lift does): a C81 table with "
+            "post-stall data or a KirchhoffAirfoil, or the attached-flow unsteady option",
+        )
+
+    def stack(name: str) -> FloatArray:
+        return np.stack([np.asarray(getattr(r, name), float) for r in rows])
+
+    f = stack("separation_point")
+    f = np.where(f >= 1.0 - _ROUND_OFF, 1.0, f)
+    dcl, dcm = stack("normal_force_residual"), stack("moment_residual")
+    dcl = np.where(np.abs(dcl) <= _ROUND_OFF, 0.0, dcl)
+    dcm = np.where(np.abs(dcm) <= _ROUND_OFF, 0.0, dcm)
+    x = np.asarray(rows[0].alpha - rows[0].zero_lift, float)
+    out = [f, dcl, dcm]
+    for arr in out:
+        arr.setflags(write=False)
+    return StallTables(mach=m, x=x, separation_point=f, lift_residual=dcl,
+                       moment_residual=dcm, k1=np.array([r.k1 for r in rows]),
+                       k2=np.array([r.k2 for r in rows]),
+                       stall_angle=float(rows[0].stall_angle) - rows[0].zero_lift,
+                       constants=c)
+
+
+@dataclass(frozen=True)
+class StallHistory:
+    """The separated-flow states along a history (first axis: the instants).
+
+    Attributes
+    ----------
+    normal_force_lagged : ndarray
+        C_N' (-).
+    separation_point : ndarray
+        f'' (-).
+    separation_angle : ndarray
+        x'' = alpha'' - alpha0 (rad).
+    vortex_lift : ndarray
+        C_N^V (-).
+    vortex_time : ndarray
+        tau_v (semichords).
+    revolutions : int
+        Revolutions marched until periodic (0 for a selection).
+    change : float
+        Largest change of the states and load increments over the last revolution.
+    """
+
+    normal_force_lagged: FloatArray
+    separation_point: FloatArray
+    separation_angle: FloatArray
+    vortex_lift: FloatArray
+    vortex_time: FloatArray
+    revolutions: int = 0
+    change: float = 0.0
+
+    def take(self, index: ArrayLike) -> StallHistory:
+        """The states at some instants (``index`` into the first axis)."""
+        i = np.asarray(index)
+        t = {k: np.take(getattr(self, k), i, axis=0) for k in _HISTORY_FIELDS}
+        return StallHistory(t["normal_force_lagged"], t["separation_point"],
+                            t["separation_angle"], t["vortex_lift"], t["vortex_time"])
+
+    @property
+    def attached(self) -> NDArray[np.bool_]:
+        """Points (trailing axes) attached at every instant: f'' = 1 and no vortex."""
+        return np.all((self.separation_point == 1.0) & (self.vortex_lift == 0.0)
+                      & (self.vortex_time == 0.0), axis=0)
+
+
+_HISTORY_FIELDS = ("normal_force_lagged", "separation_point", "separation_angle",
+                   "vortex_lift", "vortex_time")
+
+
+def periodic_stall(
+    tables: StallTables,
+    potential_normal_force: ArrayLike,
+    circulatory_normal_force: ArrayLike,
+    lift_slope: ArrayLike,
+    mach: ArrayLike,
+    speed: ArrayLike,
+    chord: ArrayLike,
+    reversed_flow: ArrayLike,
+    period: float = 2.0 * math.pi,
+    tol: float = 1e-10,
+    max_revolutions: int = 20,
+) -> StallHistory:
+    """March the separated-flow stages over a periodic history until it repeats.
+
+    The attached-flow loads of the history (``potential_normal_force`` C_N^P, the
+    circulatory part C_N^C = C_Lalpha alpha_E) are given, already periodic; the stages 2-3
+    of the module docstring (the pressure lag, the separation-point lag, leading-edge
+    separation and the vortex) are marched with the same recursions as
+    :func:`dynamic_stall_response`, in the distance ``ds = 2 U dt / c`` travelled over
+    each interval (U the mean of its ends), revolution after revolution from rest until
+    the states and the load increments of :func:`stall_increments` change by less than
+    ``tol`` over a revolution. The lags decay by exp(-s_rev / T) per revolution
+    (s_rev = 4 pi U / c, some hundred semichords on a rotor), so two or three
+    revolutions settle them; the vortex switching then repeats. Where the flow is
+    reversed (``reversed_flow``) the section is taken as attached (no stall
+    increment) and the lags restart from rest where it meets the leading edge again.
+
+    Parameters
+    ----------
+    tables : StallTables
+    potential_normal_force, circulatory_normal_force : array_like (N, ...)
+        C_N^P and C_N^C (-) at N equally spaced instants of one period.
+    lift_slope : array_like (N, ...)
+        C_Lalpha (1/rad).
+    mach, speed, chord : array_like (N, ...)
+        Mach number (-), section speed and chord (any consistent units: ``speed`` in
+        chord per unit of ``period``).
+    reversed_flow : array_like of bool (N, ...)
+        The air meets the trailing edge.
+    period : float
+        Length of the period (the time unit of ``speed``; 2 pi for azimuth).
+    tol : float
+        Periodicity tolerance (absolute, on C_N', f'', x'' (rad), C_N^V and the load
+        increments).
+    max_revolutions : int
+        Revolutions before giving up.
+
+    Raises
+    ------
+    SolutionError
+        The states do not repeat within ``tol`` in ``max_revolutions`` (with the change
+        of each revolution).
+    """
+    from rotorelastic.errors import SolutionError
+
+    cnp = np.asarray(potential_normal_force, float)
+    cnc, cna, m, u, ch, rev = np.broadcast_arrays(
+        np.asarray(circulatory_normal_force, float), np.asarray(lift_slope, float),
+        np.asarray(mach, float), np.asarray(speed, float), np.asarray(chord, float),
+        np.asarray(reversed_flow, bool))
+    n = cnp.shape[0]
+    c = tables.constants
+    h = period / n
+    t_p, t_f = c.pressure_lag, c.boundary_layer_lag
+    t_v, t_vl = c.vortex_decay, c.vortex_convection
+    cn1 = tables.critical_normal_force(m)
+    # distance travelled over the interval ending at sample k (semichords)
+    u_mean = 0.5 * (u + np.roll(u, 1, axis=0))
+    ds_all = np.maximum(2.0 * u_mean * h / ch, 1e-300)
+    shape = cnp.shape[1:]
+    zeros = np.zeros(shape)
+    d_p, d_f, d_a, cnv, tau = zeros.copy(), zeros.copy(), zeros.copy(), zeros.copy(), zeros.copy()
+    running = np.zeros(shape, bool)
+    restart = np.ones(shape, bool)  # from rest at the first sample
+    prev = dict(cnp=zeros.copy(), f=zeros.copy(), xf=zeros.copy(), cv=zeros.copy(),
+                cnl=zeros.copy())
+    out = np.empty((5, *cnp.shape))
+    last = None
+    history: list[float] = []
+    for rev_count in range(1, max_revolutions + 1):
+        for k in range(n):
+            ds = ds_all[k]
+            back = rev[k]
+            fresh = restart | back
+            d_p = np.where(fresh, 0.0, np.exp(-ds / t_p) * d_p
+                           + np.exp(-0.5 * ds / t_p) * (cnp[k] - prev["cnp"]))
+            cn_lag = cnp[k] - d_p
+            x_f = cn_lag / cna[k]
+            f_now = tables.lookup(tables.separation_point, m[k], x_f)
+            t_fk = np.where(f_now > prev["f"], t_f * c.reattachment_lag_factor,
+                            np.where(running, t_f * c.shedding_lag_factor, t_f))
+            e1, e2 = np.exp(-ds / t_fk), np.exp(-0.5 * ds / t_fk)
+            d_f = np.where(fresh, 0.0, e1 * d_f + e2 * (f_now - prev["f"]))
+            d_a = np.where(fresh, 0.0, e1 * d_a + e2 * (x_f - prev["xf"]))
+            f_lag = np.clip(f_now - d_f, 0.0, 1.0)
+            x_lag = x_f - d_a
+            kn = 0.25 * (1.0 + np.sqrt(f_lag)) ** 2
+            # leading-edge separation: onset placed inside the interval (as the 2-D march)
+            exceeded = (np.abs(cn_lag) > cn1[k]) & ~back
+            start = exceeded & ~running
+            rise = np.abs(cn_lag) - np.abs(prev["cnl"])
+            frac = np.where((rise > 0.0) & ~fresh,
+                            (np.abs(cn_lag) - cn1[k]) / np.where(rise > 0.0, rise, 1.0), 0.0)
+            cont = running & (exceeded | (tau < 2.0 * t_vl)) & ~back
+            tau_start = np.where(cont, tau, 0.0)
+            tau = np.where(start, ds * np.clip(frac, 0.0, 1.0), np.where(cont, tau + ds, 0.0))
+            running = start | cont
+            fed = np.where(running, np.maximum(0.0, np.minimum(tau, t_vl)
+                                               - np.minimum(tau_start, t_vl)) / ds, 0.0)
+            cv = cnc[k] * (1.0 - kn)
+            past = np.where(running, np.maximum(0.0, tau - np.maximum(tau_start, t_vl)) / ds,
+                            1.0)
+            decay = np.exp(-ds * ((1.0 - past) / t_v + past / (0.5 * t_v)))
+            cnv = np.where(fresh, 0.0,
+                           decay * cnv + fed * np.exp(-0.5 * ds / t_v) * (cv - prev["cv"]))
+            # reversed flow is taken as attached: f'' = 1, no vortex
+            out[:, k] = (cn_lag, np.where(back, 1.0, f_lag), x_lag, cnv, tau)
+            prev = dict(cnp=cnp[k], f=f_now, xf=x_f, cv=cv, cnl=cn_lag)
+            restart = back
+        # compare the states, the vortex clock up to where it stops mattering
+        now = out.copy()
+        now[4] = np.minimum(now[4], t_vl)
+        if last is not None:
+            change = float(np.abs(now - last).max()) if now.size else 0.0
+            history.append(change)
+            if change <= tol:
+                return StallHistory(out[0].copy(), out[1].copy(), out[2].copy(),
+                                    out[3].copy(), out[4].copy(),
+                                    revolutions=rev_count, change=change)
+        last = now
+    raise SolutionError(f"dynamic stall did not become periodic in {max_revolutions} "
+                        f"revolutions (tol {tol:g})", tuple(history))
+
+
+def stall_increments(
+    tables: StallTables,
+    history: StallHistory,
+    circulatory_normal_force: ArrayLike,
+    effective_angle: ArrayLike,
+    three_quarter_angle: ArrayLike,
+    angle: ArrayLike,
+    lift_slope: ArrayLike,
+    aerodynamic_centre: ArrayLike,
+    mach: ArrayLike,
+    reversed_flow: ArrayLike,
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Lift, quarter-chord moment and drag increments of separation over attached flow.
+
+    In the rotor's convention (attached normal force applied as lift), with the
+    separated-flow states of ``history`` at the same instants::
+
+        dC_L = C_N^C (K_N(f'') - 1) + dC_L(x'') + C_N^V
+        dC_M = [(K0 + K1 (1 - f'') + K2 sin(pi f''^2)) K_N - K0] C_N^C + dC_M(x'')
+               - CP_v C_N^V
+        dC_C = eta C_Lalpha alpha_E^2 (sqrt(f'') f''^(D_f e) - 1)
+        dC_D = (dC_L - dC_L,s) sin alpha - (dC_C - dC_C,s) cos alpha
+
+    where ``_s`` are the same forms quasi-statically at the three-quarter-chord angle
+    (f = f(x_34), no vortex): the airfoil's drag at that angle already carries the
+    static separation, the increment is the dynamic part. With f'' = 1, no vortex and
+    vanishing residuals (attached throughout) every increment is zero; in the
+    quasi-static limit dC_L and dC_M return the airfoil's static lift and moment from
+    the linear ones and dC_D vanishes. Zero in reversed flow.
+
+    Parameters
+    ----------
+    circulatory_normal_force : C_N^C = C_Lalpha alpha_E (-).
+    effective_angle : alpha_E (rad).
+    three_quarter_angle : x_34 = alpha_34 - alpha0 (rad).
+    angle : quarter-chord angle alpha (rad) of the airfoil meeting the air.
+    lift_slope, aerodynamic_centre, mach : C_Lalpha (1/rad), x_ac (-), M (-).
+    reversed_flow : bool.
+    """
+    c = tables.constants
+    cnc = np.asarray(circulatory_normal_force, float)
+    ae = np.asarray(effective_angle, float)
+    x34 = np.asarray(three_quarter_angle, float)
+    m = np.asarray(mach, float)
+    cna = np.asarray(lift_slope, float)
+    lever = 0.25 - np.asarray(aerodynamic_centre, float)
+    f = history.separation_point
+    kn = kirchhoff_factor(f)
+    x_lag = history.separation_angle
+    cnv = history.vortex_lift
+    s1, s2 = _moment_shape(f)
+    k1, k2 = tables.per_mach(tables.k1, m), tables.per_mach(tables.k2, m)
+    d_cl = cnc * (kn - 1.0) + tables.lookup(tables.lift_residual, m, x_lag) + cnv
+    cp_v = 0.5 * c.vortex_centre_of_pressure * (
+        1.0 - np.cos(np.pi * np.minimum(history.vortex_time, c.vortex_convection)
+                     / c.vortex_convection))
+    d_cm = (((lever + k1 * s1 + k2 * s2) * kn - lever) * cnc
+            + tables.lookup(tables.moment_residual, m, x_lag) - cp_v * cnv)
+    cn1 = tables.critical_normal_force(m)
+    excess = (np.maximum(0.0, np.abs(history.normal_force_lagged) - cn1)
+              - np.maximum(0.0, cna * np.abs(x_lag) - cn1))
+    loss = f ** (c.chord_force_loss * np.maximum(0.0, excess))
+    eta = c.chord_force_efficiency
+    d_cc = eta * cna * ae * ae * (np.sqrt(f) * loss - 1.0)
+    f_s = tables.lookup(tables.separation_point, m, x34)
+    d_cl_s = cna * x34 * (kirchhoff_factor(f_s) - 1.0) + tables.lookup(
+        tables.lift_residual, m, x34)
+    d_cc_s = eta * cna * x34 * x34 * (np.sqrt(f_s) - 1.0)
+    a = np.asarray(angle, float)
+    d_cd = (d_cl - d_cl_s) * np.sin(a) - (d_cc - d_cc_s) * np.cos(a)
+    fwd = ~np.asarray(reversed_flow, bool)
+    return (np.where(fwd, d_cl, 0.0), np.where(fwd, d_cm, 0.0), np.where(fwd, d_cd, 0.0))
+
+
+def with_stall_increments(
+    loads: SectionLoads,
+    kinematics: SectionKinematics,
+    geometry: SectionGeometry,
+    lift: ArrayLike,
+    moment: ArrayLike,
+    drag: ArrayLike,
+) -> SectionLoads:
+    """Section loads with coefficient increments added in the frame of the airfoil that
+    meets the air (lift, quarter-chord moment, drag; :func:`stall_increments`) and the
+    forces re-resolved as the load models do. Zero increments give the loads unchanged."""
+    fw = _forward(kinematics, geometry)
+    d_cl = np.asarray(lift, float)
+    cl_f = fw.sign * loads.cl + d_cl
+    cm_f = fw.sign * loads.cm + np.asarray(moment, float) + d_cl * (fw.elastic_axis - 0.25)
+    return _assemble(kinematics, geometry, fw, cl_f, loads.cd + np.asarray(drag, float),
+                     cm_f, loads.alpha_effective)

@@ -37,6 +37,28 @@ taking ~15 s). Two reductions, both options of :class:`UnsteadyAero`:
 Default: 3 x 2 x n_e = 36 states for 6 elements; the Floquet system has 2 n + 36 = 52.
 The state vector is the stations' states flattened in (element, station, channel) order.
 
+Dynamic stall (``UnsteadyAero(stall=StallConstants(...))``). The separated-flow and
+dynamic-stall stages of Leishman & Beddoes (1989) (``aero.dynamic_stall``) sit on top of
+the attached flow at every Gauss point (not only the stations: they add no Floquet
+states, see below). For a periodic motion on the ``grid`` azimuths the attached states
+are the exact periodic solution as before (they do not depend on the stall); the stall
+states (C_N', f'', alpha'', C_N^V, tau_v) are then marched revolution after revolution
+from rest (``aero.dynamic_stall.periodic_stall``) in the distance travelled
+ds = 2 U dpsi / c, until they and the load increments repeat to ``stall_tol`` (1e-10;
+two to four revolutions on the model rotor: the lags decay by exp(-4 pi U / (c T)) per
+revolution), at most ``stall_revolutions`` (20). The static separation point is
+Kirchhoff's relation inverted on the airfoil's static *lift* (the attached normal force
+is applied as lift here), tabulated against Mach number (0-0.95 by 0.05), and the loads
+are the attached LB loads plus the increments of ``aero.dynamic_stall.stall_increments``
+(lift and moment from separation and the vortex; drag, the dynamic part of the
+normal-force tilt and of the suction loss over the same forms at the
+three-quarter-chord angle). A section attached throughout (f'' = 1, no vortex, and the
+static flow at its three-quarter-chord angle attached) carries exactly the attached LB
+loads; reversed flow is taken as attached (no increment; the lags restart where the
+leading edge meets the air again). Quasi-statically the increments turn the linear LB
+lift and moment into the airfoil's static table. The airfoil must stall: an analytic
+airfoil (linear lift) raises ``InputError`` (``unsteady.model.airfoil``).
+
 What this module gives (the solvers in ``stability.unsteady`` compose them):
 
 * :func:`unsteady_loads` — the modal residual with LB loads at given states, the state
@@ -64,6 +86,15 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rotorelastic.aero import LeishmanBeddoes, SectionGeometry
+from rotorelastic.aero.dynamic_stall import (
+    StallConstants,
+    StallHistory,
+    StallTables,
+    periodic_stall,
+    stall_increments,
+    stall_tables,
+    with_stall_increments,
+)
 from rotorelastic.aero.indicial import INPUT_MAP, N_STATES
 from rotorelastic.beam import assemble
 from rotorelastic.beam.derive import FIELDS
@@ -121,6 +152,16 @@ class UnsteadyAero:
         value): their poles, ~1 / (K T_I) with T_I = c / a, reach 500 per rad on a model
         rotor, far above the structural frequencies, and make the transition matrix
         underflow (see the module docstring).
+    stall : StallConstants or None
+        Leishman–Beddoes dynamic stall on top of the attached flow (see "Dynamic stall"
+        in the module docstring) with these constants; None (default): attached flow.
+        The airfoil must stall (``aero.dynamic_stall.stall_tables``: an analytic airfoil,
+        whose lift is linear, raises ``InputError``).
+    stall_tol : float
+        Periodicity tolerance of the dynamic-stall march (absolute change of the states
+        and load coefficients over a revolution).
+    stall_revolutions : int
+        Revolutions the dynamic-stall march may take to become periodic.
     """
 
     model: LeishmanBeddoes = field(default_factory=LeishmanBeddoes)
@@ -130,6 +171,10 @@ class UnsteadyAero:
     anderson: int = 3
     stations: tuple[int, ...] | None = (1, 4)
     noncirculatory_states: bool = False
+    stall: StallConstants | None = None
+    stall_tol: float = 1e-10
+    stall_revolutions: int = 20
+    tables: StallTables | None = field(default=None, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if self.grid < 8:
@@ -138,6 +183,16 @@ class UnsteadyAero:
                                           or sorted(set(self.stations)) != list(self.stations)):
             raise InputError("unsteady.stations", self.stations,
                              "None or ascending distinct Gauss-point indices")
+        if self.stall is not None:
+            if not isinstance(self.stall, StallConstants):
+                raise InputError("unsteady.stall", self.stall,
+                                 "None or a StallConstants (dynamic-stall constants)")
+            if not (self.stall_tol > 0.0 and self.stall_revolutions >= 2):
+                raise InputError("unsteady.stall_tol / stall_revolutions",
+                                 (self.stall_tol, self.stall_revolutions),
+                                 "a positive tolerance and at least 2 revolutions")
+            object.__setattr__(self, "tables", stall_tables(
+                self.model.airfoil, self.stall, where="unsteady.model.airfoil"))
 
     def station_points(self, n_gauss: int) -> NDArray[np.int_]:
         """Gauss-point indices (within an element) of the stations."""
@@ -197,6 +252,9 @@ class UnsteadyEvaluation:
     sections : SectionLoads or None
         The Leishman–Beddoes section loads (arrays (nq, ne, ng)), for the force
         summation of the hub loads (``rotor.root_loads(..., sections=)``).
+    stall : StallHistory or None
+        The separated-flow states the loads carry (dynamic-stall option), arrays
+        (nq, ne, ng).
     """
 
     states: FloatArray
@@ -207,6 +265,7 @@ class UnsteadyEvaluation:
     poles: FloatArray
     axial: FloatArray
     sections: Any = None
+    stall: StallHistory | None = None
 
 
 def unsteady_loads(
@@ -219,6 +278,7 @@ def unsteady_loads(
     rd: NDArray,
     states,
     axial_guess: NDArray | None = None,
+    stall=None,
 ) -> UnsteadyEvaluation:
     """Modal residual with LB loads at ``states`` (nq, ne, ns, nc) and the state rates.
 
@@ -226,15 +286,36 @@ def unsteady_loads(
     (x = E u / p), the zero-frequency limit; a callable ``states(poles, channel_input)``
     forms them from this motion's poles and inputs (e.g. :func:`periodic_states` when the
     instants are an equally spaced period), in one evaluation.
+
+    ``stall`` (dynamic-stall option only): None, attached flow; a ``StallHistory`` at
+    the instants (frozen separated-flow states); or a callable taking the keyword inputs
+    of ``aero.dynamic_stall.periodic_stall`` and returning one (e.g.
+    :func:`stall_march` when the instants are an equally spaced period).
     """
     psi = np.atleast_1d(np.asarray(psi, float))
     state = expand(rotor, controls, psi, np.atleast_2d(r), np.atleast_2d(rd),
                    axial_guess=axial_guess)
-    return evaluate_state(rotor, aero, controls, flight, state, states)
+    return evaluate_state(rotor, aero, controls, flight, state, states, stall=stall)
+
+
+def stall_march(aero: UnsteadyAero):
+    """The march to the periodic separated-flow states of ``aero``'s dynamic-stall option
+    (``aero.dynamic_stall.periodic_stall`` with its tables and tolerances), for the
+    ``stall`` argument of :func:`unsteady_loads` at equally spaced instants of a rev."""
+    if aero.tables is None:
+        raise InputError("unsteady.stall", None, "a StallConstants (dynamic stall enabled)")
+    tables = aero.tables
+
+    def march(**inputs) -> StallHistory:
+        return periodic_stall(tables, tol=aero.stall_tol,
+                              max_revolutions=aero.stall_revolutions, **inputs)
+
+    return march
 
 
 def evaluate_state(rotor: RotorModel, aero: UnsteadyAero, controls: Controls, flight: Flight,
-                   state: BladeState, states, structure: bool = True) -> UnsteadyEvaluation:
+                   state: BladeState, states, structure: bool = True,
+                   stall=None) -> UnsteadyEvaluation:
     """:func:`unsteady_loads` for given physical DOF (``structure=False``: the modal
     residuals hold the aerodynamic loads alone, -Phi^T Q)."""
     qs = aero_loads(rotor, controls, flight, state)
@@ -257,7 +338,8 @@ def evaluate_state(rotor: RotorModel, aero: UnsteadyAero, controls: Controls, fl
     deficiency = u_s - p_s * x_s  # X = E u - p x, the state rate
     full = np.zeros((*deficiency.shape[:-1], N_STATES))
     full[..., chan] = deficiency
-    loads = _loads_with_deficiency(lb, kin, geom, uj, ch.poles, full[..., smap, :])
+    loads, history = _loads_with_deficiency(lb, kin, geom, uj, ch.poles, full[..., smap, :],
+                                            aero, stall, history=True)
     fl = field_loads(loads, rotor.beam.blade.precone, qs.field_loads.shape[:-1],
                      rotor.aero_weight)
     basis = rotor.basis
@@ -278,16 +360,46 @@ def evaluate_state(rotor: RotorModel, aero: UnsteadyAero, controls: Controls, fl
         poles=p_s,
         axial=state.q[:, rotor.axial],
         sections=loads,
+        stall=history,
     )
 
 
-def _loads_with_deficiency(lb, kin, geom, uj, poles, deficiency):
+def _loads_with_deficiency(lb, kin, geom, uj, poles, deficiency, aero=None, stall=None,
+                           history=False):
     """LB loads at every Gauss point with the given lift deficiencies X (..., ng, 8).
 
     The Gauss point's own equivalent states x = (E u - X) / p give exactly
-    y = direct u + W X through the model's ``state_derivative``.
+    y = direct u + W X through the model's ``state_derivative``. With ``stall`` (see
+    :func:`unsteady_loads`) the dynamic-stall increments are added at every Gauss point;
+    ``history=True`` returns (loads, the StallHistory used or None).
     """
-    return lb.state_derivative(kin, geom, (uj - deficiency) / poles)[1]
+    loads = lb.state_derivative(kin, geom, (uj - deficiency) / poles)[1]
+    used = None
+    if stall is not None:
+        if aero is None or aero.tables is None:
+            raise InputError("unsteady.stall", None,
+                             "a StallConstants on the UnsteadyAero (dynamic stall enabled)")
+        tables = aero.tables
+        airfoil = lb.airfoil
+        mach = kin.mach
+        rev = kin.reversed_flow
+        cna = lb.channels(kin, geom).direct[..., 0, 0]
+        x34 = uj[..., 0]  # alpha_qc - alpha0 + q / 2 of the airfoil meeting the air
+        alpha_e = x34 - lb.constants.A1 * deficiency[..., 0] - lb.constants.A2 * deficiency[..., 1]
+        cnc = cna * alpha_e
+        if callable(stall):
+            sign = np.where(rev, -1.0, 1.0)
+            used = stall(potential_normal_force=sign * loads.cl, circulatory_normal_force=cnc,
+                         lift_slope=cna, mach=mach, speed=kin.speed,
+                         chord=np.broadcast_to(np.asarray(geom.chord, float), mach.shape),
+                         reversed_flow=rev)
+        else:
+            used = stall
+        d_cl, d_cm, d_cd = stall_increments(
+            tables, used, cnc, alpha_e, x34, uj[..., 2] + airfoil.zero_lift_angle(mach),
+            cna, airfoil.aerodynamic_centre(mach), mach, rev)
+        loads = with_stall_increments(loads, kin, geom, d_cl, d_cm, d_cd)
+    return (loads, used) if history else loads
 
 
 def periodic_states(poles: NDArray, channel_input: NDArray,
@@ -336,13 +448,16 @@ def periodic_states(poles: NDArray, channel_input: NDArray,
 def aero_state_jacobians(rotor: RotorModel, evaluation: UnsteadyEvaluation,
                          aero: UnsteadyAero, controls: Controls, flight: Flight,
                          psi: NDArray, r: NDArray, rd: NDArray,
-                         states: NDArray) -> tuple[FloatArray, FloatArray]:
+                         states: NDArray,
+                         stall: StallHistory | None = None) -> tuple[FloatArray, FloatArray]:
     """d(state rate)/dx = -diag(p) (returned as the poles) and dg/dx (nq, n, n_aero).
 
     Each station's loads depend on its own states only and linearly, so the eight
     channels are perturbed at all stations at once (unit step, exact for a linear map)
     and the per-station field-load changes are mapped to modal loads station by station
-    with the beam's linear load operator.
+    with the beam's linear load operator. With frozen separated-flow states ``stall``
+    the increments are linear in C_N^C and the suction loss quadratic in alpha_E, so
+    the loads are quadratic in the states and central unit steps are exact.
     """
     nq = np.atleast_1d(psi).size
     ne, ng = rotor.beam.weights.shape
@@ -372,26 +487,39 @@ def aero_state_jacobians(rotor: RotorModel, evaluation: UnsteadyEvaluation,
     deficiency = np.zeros((*p_s.shape[:-1], N_STATES))
     deficiency[..., chan] = uj[..., pts, :][..., chan] - p_s[..., chan] * x
     base = field_loads(_loads_with_deficiency(lb, kin, geom, uj, ch.poles,
-                                              deficiency[..., smap, :]),
+                                              deficiency[..., smap, :], aero, stall),
                        rotor.beam.blade.precone, shape, rotor.aero_weight)
     owner = np.zeros((ng, ns))
     owner[np.arange(ng), smap] = 1.0
     dg = np.empty((nq, n, ne, ns, chan.size))
+
+    def loads_at(dd):
+        return field_loads(_loads_with_deficiency(lb, kin, geom, uj, ch.poles, dd[..., smap, :],
+                                                  aero, stall),
+                           rotor.beam.blade.precone, shape, rotor.aero_weight)
+
     for i, j in enumerate(chan):
         dd = deficiency.copy()
         dd[..., j] -= p_s[..., j]  # unit step of x_j at every station
-        fl = field_loads(_loads_with_deficiency(lb, kin, geom, uj, ch.poles, dd[..., smap, :]),
-                         rotor.beam.blade.precone, shape, rotor.aero_weight)
-        dfl = fl - base  # (nq, ne, ng, 14)
+        if stall is None:
+            dfl = loads_at(dd) - base  # (nq, ne, ng, 14), exact: linear in x
+        else:
+            # with frozen stall states the loads are quadratic in x (the suction loss):
+            # central unit steps are exact
+            back = deficiency.copy()
+            back[..., j] += p_s[..., j]
+            dfl = 0.5 * (loads_at(dd) - loads_at(back))
         dg[..., i] = -np.einsum("qegf,egfk,gs->qkes", dfl, gmap, owner)
     return evaluation.poles.reshape(nq, -1), dg.reshape(nq, n, -1)
 
 
 def tangent_unsteady_jacobian(rotor: RotorModel, aero: UnsteadyAero, controls: Controls,
                               flight: Flight, psi: NDArray, r: NDArray, rd: NDArray,
-                              states: NDArray, step: float = 1e-7):
+                              states: NDArray, step: float = 1e-7,
+                              stall: StallHistory | None = None):
     """K, C (nq, n, n) and B_r, B_rd (nq, na, n) at frozen states, by exact structural
-    tangents and differences of the aerodynamics alone.
+    tangents and differences of the aerodynamics alone (``stall``: frozen separated-flow
+    states at the instants, dynamic-stall option).
 
     As ``rotor.jacobian.tangent_jacobian`` (the beam's tangent matrices, the linearized
     axial condensation, 2n physical perturbation directions), with the Leishman–Beddoes
@@ -415,7 +543,9 @@ def tangent_unsteady_jacobian(rotor: RotorModel, aero: UnsteadyAero, controls: C
     )
     x = np.asarray(states, float)
     xx = np.concatenate([x, np.repeat(x[:, None], 2 * n, axis=1).reshape(-1, *x.shape[1:])])
-    ev = evaluate_state(rotor, aero, controls, flight, pert, xx, structure=False)
+    frozen = None if stall is None else stall.take(
+        np.concatenate([np.arange(nq), np.repeat(np.arange(nq), 2 * n)]))
+    ev = evaluate_state(rotor, aero, controls, flight, pert, xx, structure=False, stall=frozen)
     g = ev.residual  # -Phi^T Q
     dg = (g[nq:].reshape(*shape, n) - g[:nq, None]) / step
     rate = ev.state_rate.reshape(nq * (2 * n + 1), -1)
@@ -437,6 +567,7 @@ __all__ = [
     "field_loads",
     "periodic_states",
     "section_geometry",
+    "stall_march",
     "tangent_unsteady_jacobian",
     "unsteady_loads",
 ]

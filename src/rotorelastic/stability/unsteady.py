@@ -60,8 +60,24 @@ seed paper's Eq. (11) with the aerodynamic states appended; the Floquet and
 constant-coefficient analyses of :mod:`rotorelastic.stability.analysis` take it as is
 (aerodynamic modes are labelled ``aero``).
 
+Dynamic stall (``aero.stall`` set). The equilibrium and the trim are the same
+iterations: each load correction is the dynamic-stall loads of the current motion (the
+separated-flow states marched to their periodic solution for it) minus the quasi-steady
+ones, so :func:`unsteady_trim` (or :func:`dynamic_stall_trim`) trims with them,
+propulsive or wind tunnel. The linearization freezes the separated-flow states
+(C_N', f'', alpha'', C_N^V, tau_v) at their periodic values along the equilibrium
+(``UnsteadyEquilibrium.stall``): the perturbation moves the attached-flow states and the
+section motion, and sees the equilibrium's Kirchhoff factor K_N(f''_0) on the
+circulatory lift (effective lift slope C_Lalpha K_N), the frozen centre of pressure and
+vortex, and the suction loss of the frozen f''_0. So the Floquet system keeps the size
+2n + n_aero of the attached option; the switching of leading-edge separation and the
+separation-point lag (T_f ~ 3 semichords, well below a lag period of some hundred
+semichords) do not respond to the perturbation. With the flow attached everywhere the
+linear system is the attached one to round-off (tested).
+
 References
 ----------
+Leishman, J. G., Beddoes, T. S., J. American Helicopter Society 34(3), 1989, 3-17.
 Leishman, J. G., Nguyen, K. Q., AIAA Journal 28(5), 1990, 836-844.
 Panda, B., Chopra, I., Vertica 11(1/2), 1987, 187-209.
 Peters, D. A., Hohenemser, K. H., J. American Helicopter Society 16(2), 1971, 25-33.
@@ -78,6 +94,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rotorelastic.aero import LeishmanBeddoes
+from rotorelastic.aero.dynamic_stall import StallConstants, StallHistory
 from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.response.blade import corrected_force
 from rotorelastic.response.timefe import (
@@ -101,6 +118,7 @@ from rotorelastic.rotor.unsteady import (
     aero_state_count,
     aero_state_jacobians,
     periodic_states,
+    stall_march,
     tangent_unsteady_jacobian,
     unsteady_loads,
 )
@@ -147,6 +165,9 @@ class UnsteadyEquilibrium:
         Max change of the nodal modal coordinates per iteration.
     quasi_steady : Equilibrium
         The quasi-steady equilibrium the iteration started from.
+    stall : StallHistory or None
+        Periodic separated-flow states on the grid, arrays (N, ne, ng) (dynamic-stall
+        option; its ``revolutions`` is the count of the last march).
     """
 
     controls: Controls
@@ -157,6 +178,7 @@ class UnsteadyEquilibrium:
     iterations: int
     change_history: tuple[float, ...]
     quasi_steady: Equilibrium
+    stall: StallHistory | None = None
 
 
 def _trig(values: NDArray):
@@ -179,7 +201,8 @@ def _trig(values: NDArray):
 
 def _states_for(rotor, aero, controls, flight, psi, sol):
     r, rd = sol.evaluate(psi)
-    ev = unsteady_loads(rotor, aero, controls, flight, psi, r, rd, periodic_states)
+    stall = None if aero.stall is None else stall_march(aero)
+    ev = unsteady_loads(rotor, aero, controls, flight, psi, r, rd, periodic_states, stall=stall)
     return ev.states, ev
 
 
@@ -251,9 +274,9 @@ def unsteady_equilibrium(
         history.append(change)
         if change <= aero.tol * max(1.0, float(np.abs(new).max())):
             sol = PeriodicSolution(mesh, new, True, it, tuple(residuals), factor)
-            states, _ = _states_for(rotor, aero, controls, flight, psi, sol)
+            states, final = _states_for(rotor, aero, controls, flight, psi, sol)
             return UnsteadyEquilibrium(controls, flight, sol, psi, states, it, tuple(history),
-                                       quasi_steady)
+                                       quasi_steady, final.stall)
         inputs.append(x.ravel())
         outputs.append(new.ravel())
         x = _anderson(inputs[-aero.anderson - 1:],
@@ -264,7 +287,8 @@ def unsteady_equilibrium(
 
 def unsteady_jacobian(rotor: RotorModel, aero: UnsteadyAero, controls: Controls,
                       flight: Flight, psi: NDArray, r: NDArray, rd: NDArray,
-                      states: NDArray, step: float = 1e-7, tangent: bool = True):
+                      states: NDArray, step: float = 1e-7, tangent: bool = True,
+                      stall: StallHistory | None = None):
     """K, C (nq, n, n), G_x (nq, n, na), B_r, B_rd (nq, na, n), poles (nq, na).
 
     See the module docstring. ``tangent=True`` (default): exact structural tangents and
@@ -272,15 +296,16 @@ def unsteady_jacobian(rotor: RotorModel, aero: UnsteadyAero, controls: Controls,
     (``rotor.unsteady.tangent_unsteady_jacobian``); False: differences of the whole
     coupled residual with the axial DOF re-solved, as ``rotor.modal_jacobian`` (the
     reference; ``tests/verification/test_unsteady_jacobian.py`` compares them).
+    ``stall``: the separated-flow states at the instants, frozen (dynamic stall).
     """
     psi = np.atleast_1d(np.asarray(psi, float))
     nq, n = r.shape
-    base = unsteady_loads(rotor, aero, controls, flight, psi, r, rd, states)
+    base = unsteady_loads(rotor, aero, controls, flight, psi, r, rd, states, stall=stall)
     if tangent:
         k, c, b_r, b_rd = tangent_unsteady_jacobian(rotor, aero, controls, flight, psi, r, rd,
-                                                    states)
+                                                    states, stall=stall)
         poles, g_x = aero_state_jacobians(rotor, base, aero, controls, flight, psi, r, rd,
-                                          states)
+                                          states, stall=stall)
         return k, c, g_x, b_r, b_rd, poles
     eye = np.eye(n) * step
     rr = np.concatenate([r[:, None, :] + eye, np.repeat(r[:, None, :], n, axis=1)], axis=1)
@@ -288,8 +313,9 @@ def unsteady_jacobian(rotor: RotorModel, aero: UnsteadyAero, controls: Controls,
     pp = np.repeat(psi[:, None], 2 * n, axis=1).ravel()
     xx = np.repeat(states[:, None], 2 * n, axis=1).reshape(nq * 2 * n, *states.shape[1:])
     guess = np.repeat(base.axial[:, None], 2 * n, axis=1).reshape(nq * 2 * n, -1)
+    frozen = None if stall is None else stall.take(np.repeat(np.arange(nq), 2 * n))
     pert = unsteady_loads(rotor, aero, controls, flight, pp, rr.reshape(-1, n),
-                          rrd.reshape(-1, n), xx, axial_guess=guess)
+                          rrd.reshape(-1, n), xx, axial_guess=guess, stall=frozen)
     dg = (pert.residual.reshape(nq, 2 * n, n) - base.residual[:, None]) / step
     na = aero_state_count(rotor, aero)
     dx = (pert.state_rate.reshape(nq, 2 * n, na) - base.state_rate.reshape(nq, 1, na)) / step
@@ -297,7 +323,8 @@ def unsteady_jacobian(rotor: RotorModel, aero: UnsteadyAero, controls: Controls,
     c = np.transpose(dg[:, n:], (0, 2, 1))
     b_r = np.transpose(dx[:, :n], (0, 2, 1))
     b_rd = np.transpose(dx[:, n:], (0, 2, 1))
-    poles, g_x = aero_state_jacobians(rotor, base, aero, controls, flight, psi, r, rd, states)
+    poles, g_x = aero_state_jacobians(rotor, base, aero, controls, flight, psi, r, rd, states,
+                                      stall=stall)
     return k, c, g_x, b_r, b_rd, poles
 
 
@@ -346,8 +373,12 @@ def linearize_unsteady(rotor: RotorModel, aero: UnsteadyAero,
     psi = equilibrium.psi[sel]
     r, rd = equilibrium.response.evaluate(psi)
     x = equilibrium.states[sel]
+    stall = None if equilibrium.stall is None else equilibrium.stall.take(sel)
+    if aero.stall is not None and stall is None:
+        raise InputError("equilibrium.stall", None,
+                         "an equilibrium solved with the dynamic-stall option")
     parts = unsteady_jacobian(rotor, aero, equilibrium.controls, equilibrium.flight,
-                              psi, r, rd, x)
+                              psi, r, rd, x, stall=stall)
     a = unsteady_first_order(rotor.modal_mass, *parts)
     return system_from_matrices(rotor, psi, a)
 
@@ -463,6 +494,46 @@ def unsteady_option(rotor: RotorModel) -> UnsteadyAero:
                                         or LeishmanBeddoes().airfoil))
 
 
+def dynamic_stall_option(rotor: RotorModel,
+                         constants: StallConstants | None = None) -> UnsteadyAero:
+    """The dynamic-stall option for a rotor: Leishman–Beddoes attached flow with the
+    separated-flow and dynamic-stall stages (``aero.dynamic_stall``) on the rotor's
+    airfoil, NACA 0012 constants (L-B 1989) unless given.
+
+    Raises
+    ------
+    InputError
+        ``unsteady.model.airfoil``: the rotor's airfoil does not stall (an analytic
+        airfoil's lift is linear), or changes along the span.
+    """
+    base = unsteady_option(rotor)
+    return UnsteadyAero(base.model, stall=StallConstants() if constants is None else constants)
+
+
+def dynamic_stall_trim(
+    rotor: RotorModel,
+    advance_ratio: float,
+    target: PropulsiveTrim | WindTunnelTrim,
+    settings: TrimSettings = TrimSettings(),  # noqa: B008 (frozen, immutable default)
+    aero: UnsteadyAero | None = None,
+    initial: NDArray | None = None,
+    tol: float = 1e-6,
+    max_iterations: int = 30,
+) -> UnsteadyTrim:
+    """Trim with Leishman–Beddoes dynamic stall: :func:`unsteady_trim` with
+    ``aero = dynamic_stall_option(rotor)`` unless an option with ``stall`` set is given.
+
+    The load correction of each response is the dynamic-stall loads minus the
+    quasi-steady ones, the separated-flow states marched to their periodic solution
+    for that response (``aero.dynamic_stall.periodic_stall``).
+    """
+    aero = dynamic_stall_option(rotor) if aero is None else aero
+    if aero.stall is None:
+        raise InputError("aero.stall", None, "an UnsteadyAero with stall constants")
+    return unsteady_trim(rotor, aero, advance_ratio, target, settings, initial=initial,
+                         tol=tol, max_iterations=max_iterations)
+
+
 def analyse_unsteady(rotor: RotorModel, aero: UnsteadyAero, equilibrium: Equilibrium,
                      method: StabilityMethod | None = None,
                      reference: StabilityResult | None = None, samples: int = 72):
@@ -491,6 +562,8 @@ __all__ = [
     "UnsteadyEquilibrium",
     "UnsteadyTrim",
     "analyse_unsteady",
+    "dynamic_stall_option",
+    "dynamic_stall_trim",
     "linearize_unsteady",
     "load_correction",
     "unsteady_equilibrium",
