@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import lu_factor, lu_solve, solve_banded
+from scipy.linalg import lu_factor, lu_solve
+from scipy.linalg.lapack import dgbtrf, dgbtrs
 
 from rotorelastic.beam.model import Blade, BladeModel, assemble, discretize, formed
 from rotorelastic.errors import SolutionError
@@ -58,26 +59,51 @@ def as_model(blade: Blade | BladeModel) -> BladeModel:
     return blade if isinstance(blade, BladeModel) else discretize(blade)
 
 
+def _bandwidths(pattern: NDArray) -> tuple[int, int]:
+    """Lower and upper bandwidths of a nonzero pattern (n, n)."""
+    rows, cols = np.nonzero(pattern)
+    return (int(max(0, np.max(rows - cols, initial=0))),
+            int(max(0, np.max(cols - rows, initial=0))))
+
+
 def tangent_solver(a: NDArray):
     """``b -> a^-1 b`` for a tangent stiffness ``a`` (n, n) or a batch (..., n, n).
 
-    A single matrix is factored once; the beam's is banded (each DOF couples only to the
-    DOF of its two elements), so it is solved in band storage, O(n b^2) instead of
-    O(n^3) (LAPACK gbsv, partial pivoting). Batches use NumPy's dense solve.
+    The matrix is factored once. The beam's tangent is banded (each DOF couples only to
+    the DOF of its two elements), so it is factored in band storage, O(n b^2) instead of
+    O(n^3) (LAPACK gbtrf, partial pivoting); a batch is factored as one block-diagonal
+    band matrix, its blocks stacked along the diagonal (no row of one block has an entry
+    in another's columns, so neither the pivoting nor the fill-in crosses a block).
+    Without a narrow band, a single matrix is LU-factored densely and a batch is solved
+    with NumPy's dense solve.
+
+    Raises
+    ------
+    numpy.linalg.LinAlgError
+        Where a matrix of the batch is singular.
     """
-    if a.ndim != 2:
-        return lambda b: np.linalg.solve(a, b[..., None])[..., 0]
-    n = a.shape[0]
-    rows, cols = np.nonzero(a)
-    lower = int(max(0, np.max(rows - cols, initial=0)))
-    upper = int(max(0, np.max(cols - rows, initial=0)))
+    n = a.shape[-1]
+    stack = a.reshape(-1, n, n)
+    lower, upper = _bandwidths(np.any(stack != 0, axis=0))
     if 4 * (lower + upper + 1) > n:
+        if a.ndim != 2:
+            return lambda b: np.linalg.solve(a, b[..., None])[..., 0]
         lu = lu_factor(a, check_finite=False)
         return lambda b: lu_solve(lu, b, check_finite=False)
-    band = np.zeros((lower + upper + 1, n))
+    count = stack.shape[0]
+    band = np.zeros((2 * lower + upper + 1, count, n))  # gbtrf storage, fill-in rows first
     for k in range(-lower, upper + 1):
-        band[upper - k, max(k, 0) : n + min(k, 0)] = np.diagonal(a, k)
-    return lambda b: solve_banded((lower, upper), band, b, check_finite=False)
+        band[lower + upper - k, :, max(k, 0) : n + min(k, 0)] = np.diagonal(stack, k, -2, -1)
+    factor, pivots, info = dgbtrf(band.reshape(band.shape[0], count * n), lower, upper)
+    if info > 0:
+        raise np.linalg.LinAlgError("singular tangent stiffness")
+
+    def solve(b: NDArray) -> NDArray:
+        rhs = np.asarray(b, dtype=float)
+        x, _ = dgbtrs(factor, lower, upper, rhs.reshape(count * n, -1), pivots)
+        return x.reshape(rhs.shape)
+
+    return solve
 
 
 def newton(
@@ -118,13 +144,23 @@ def newton(
     axial = np.array([name == "u" for name in model.dof_fields])
     sub = np.ix_(axial, axial)
 
+    def residual_at(x: NDArray) -> NDArray:
+        return assemble(model, x, rotor_speed=speed, load=load, rates=False,
+                        tangents=False).residual
+
     def axial_relax(x: NDArray, sweeps: int = 2) -> NDArray:
-        """Solve the axial DOF alone (Newton on the axial rows) from x."""
+        """Solve the axial DOF alone (Newton on the axial rows) from x. The axial rows
+        are linear in the axial DOF (the tension EA (u' + (v'^2 + w'^2) / 2) and the
+        centrifugal load are), so the axial tangent is formed once and the later sweeps
+        only remove round-off."""
         x = x.copy()
-        for _ in range(sweeps):
-            sys_ = assemble(model, x, rotor_speed=speed, load=load, rates=False)
-            k_uu = formed(sys_.stiffness)[..., sub[0], sub[1]]
-            x[..., axial] += np.linalg.solve(k_uu, -sys_.residual[..., axial, None])[..., 0]
+        sys_ = assemble(model, x, rotor_speed=speed, load=load, rates=False)
+        solve_uu = tangent_solver(formed(sys_.stiffness)[..., sub[0], sub[1]])
+        residual = sys_.residual
+        for sweep in range(sweeps):
+            if sweep:
+                residual = residual_at(x)
+            x[..., axial] += solve_uu(-residual[..., axial])
         return x
 
     if q0 is None:
@@ -132,9 +168,11 @@ def newton(
         # alone. At q = 0 the tangent has no tension, and a full Newton step would
         # deflect a soft blade by the order of its length.
         q = axial_relax(q)
-    system = assemble(model, q, rotor_speed=speed, load=load, rates=False)
-    norm = np.max(np.abs(system.residual), axis=-1)
+    norm = np.full(batch, np.inf)
     for iteration in range(1, max_iter + 1):
+        # the tangent at the accepted point; the trial points of the line search need
+        # only their residual
+        system = assemble(model, q, rotor_speed=speed, load=load, rates=False)
         tangent = formed(system.stiffness)
         solve = tangent_solver(tangent)
         step = solve(-system.residual)
@@ -149,18 +187,18 @@ def newton(
                 # A stiff axial rigidity makes the bending part of a step stretch the blade
                 # by w'^2 / 2 at a cost of EA: relax the axial DOF before judging the step.
                 trial = axial_relax(trial, 1)
-            trial_system = assemble(model, trial, rotor_speed=speed, load=load, rates=False)
-            trial_norm = np.max(np.abs(trial_system.residual), axis=-1)
+            trial_residual = residual_at(trial)
+            trial_norm = np.max(np.abs(trial_residual), axis=-1)
             # natural monotonicity test (Deuflhard): the next Newton step, measured with
             # the current tangent, must be shorter than this one
-            simplified = solve(-trial_system.residual)
+            simplified = solve(-trial_residual)
             simplified_norm = np.max(np.abs(simplified), axis=-1)
             ok = (simplified_norm <= (1 - scale / 4) * step_norm) | (trial_norm <= floor)
             if np.all(ok | (step_norm == 0)):
                 break
             if attempt % 2:
                 scale /= 2
-        q, system, norm = trial, trial_system, trial_norm
+        q, norm = trial, trial_norm
         small_step = np.max(np.abs(scale * step), axis=-1) <= tol * np.maximum(
             1.0, np.max(np.abs(q), axis=-1)
         )

@@ -37,6 +37,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import cholesky, eigh, solve_triangular
+from scipy.linalg.blas import dsbmv
+from scipy.linalg.lapack import dpbtrf, dtbtrs
 
 from rotorelastic.beam.model import Blade, BladeModel, assemble, formed
 from rotorelastic.errors import InputError
@@ -175,32 +177,141 @@ def _group_masks(model: BladeModel) -> NDArray[np.bool_]:
 
 
 def _eigen(stiffness: NDArray, mass: NDArray, n_modes: int) -> tuple[NDArray, NDArray]:
-    """Batched symmetric generalized eigenproblem, lowest ``n_modes`` modes.
+    """Symmetric generalized eigenproblem, lowest ``n_modes`` modes, one pair or a batch.
 
     Solved in inverse form, ``(L^-1 M L^-T) y = (1 / lambda) y`` with ``K = L L^T``: the
     low modes are the dominant ones there, so round-off scales with 1 / lambda_min
     instead of with the stiffest axial and torsion modes (a blade with EA / EI ~ 1e6 and
     small torsional inertia spans 1e13 in lambda, and the reduction on M mixes its flap
     and lag modes). Where K is not positive definite (a rotor speed beyond an instability
-    of the steady state) the reduction on M is used.
+    of the steady state) the reduction on M is used. A batch is solved by the banded
+    Lanczos iteration of :func:`_eigen_lanczos`; the pairs it leaves (no narrow band, too
+    few DOF, K not positive definite, not converged) by :func:`_eigen_single`.
     """
     k = (stiffness + np.swapaxes(stiffness, -1, -2)) / 2
     m = (mass + np.swapaxes(mass, -1, -2)) / 2
     if k.ndim == 2:
         return _eigen_single(k, m, n_modes)
-    try:
-        lk = np.linalg.cholesky(k)
-    except np.linalg.LinAlgError:
-        return _eigen_on_mass(k, m, n_modes)
-    b = np.linalg.solve(lk, m)
-    b = np.linalg.solve(lk, np.swapaxes(b, -1, -2))
-    mu, y = np.linalg.eigh((b + np.swapaxes(b, -1, -2)) / 2)
-    mu, y = mu[..., ::-1][..., :n_modes], y[..., ::-1][..., :n_modes]
-    if np.any(mu <= 0.0):
-        return _eigen_on_mass(k, m, n_modes)
-    shapes = np.linalg.solve(np.swapaxes(lk, -1, -2), y)  # x^T K x = 1, x^T M x = mu
-    shapes = shapes / np.sqrt(mu)[..., None, :]
-    return 1.0 / mu, _signed(shapes)
+    n = k.shape[-1]
+    ks, ms = k.reshape(-1, n, n), m.reshape(-1, n, n)
+    count = min(n_modes, n)
+    lam, shapes, done = _eigen_lanczos(ks, ms, count)
+    for i in np.nonzero(~done)[0]:
+        lam[i], shapes[i] = _eigen_single(ks[i], ms[i], count)
+    return lam.reshape((*k.shape[:-2], count)), shapes.reshape((*k.shape[:-2], n, count))
+
+
+LANCZOS_BLOCK = 2
+"""Start vectors of the block Lanczos iteration (:func:`_eigen_lanczos`): eigenvalues of
+multiplicity up to two (the flap and lag modes of a symmetric section at rest) are found;
+a single start vector would miss the second mode of such a pair."""
+
+LANCZOS_TOLERANCE = 1e-13
+"""Ritz pairs are accepted where ``|C z - mu z| <= LANCZOS_TOLERANCE * mu_1`` (C the
+inverse-form matrix, whose norm is mu_1): a backward error of a few hundred machine
+epsilons, the size the dense reduction commits in forming C."""
+
+
+def _band_lower(a: NDArray, kd: int) -> NDArray:
+    """Lower band storage (kd + 1, n * batch) of a batch of symmetric matrices
+    (batch, n, n), the blocks stacked along the diagonal (LAPACK pbtrf / sbmv layout)."""
+    count, n, _ = a.shape
+    band = np.zeros((kd + 1, count, n))
+    for i in range(kd + 1):
+        band[i, :, : n - i] = np.diagonal(a, -i, -2, -1)
+    return band.reshape(kd + 1, count * n)
+
+
+def _eigen_lanczos(
+    k: NDArray, m: NDArray, n_modes: int
+) -> tuple[NDArray, NDArray, NDArray]:
+    """Lowest modes of a batch (B, n, n) of banded pencils by block Lanczos in inverse
+    form.
+
+    The Krylov space of ``C = L^-1 M L^-T`` from ``LANCZOS_BLOCK`` fixed random start
+    vectors is built with full (twice repeated) reorthogonalization, C applied through
+    the band Cholesky factor of K (two triangular band solves and a band product with M,
+    O(n b) per vector: the beam's matrices couple only the DOF of neighbouring
+    elements); the Rayleigh-Ritz values of C on that space are the largest
+    mu = 1 / lambda. The inverse-form spectrum falls off as 1 / lambda, so a space of
+    ``4 n_modes`` vectors resolves the lowest modes to round-off; it grows by
+    ``n_modes`` while a residual is above ``LANCZOS_TOLERANCE``, up to ``8 n_modes``
+    (and n / 2: a smaller pencil is left to the dense solver).
+    The pencils are solved together, the B Cholesky factors stacked as one band matrix.
+
+    Returns
+    -------
+    lam : ndarray (B, n_modes)
+        Eigenvalues, ascending, where ``done``.
+    shapes : ndarray (B, n, n_modes)
+        Eigenvectors with x^T M x = 1 (signs as :func:`_signed`), where ``done``.
+    done : ndarray of bool (B,)
+        The pencils solved here; the others are left to the dense solver (K not
+        positive definite, a pencil without a narrow band or too small for the
+        iteration, a residual not converged).
+    """
+    count, n, _ = k.shape
+    lam = np.zeros((count, n_modes))
+    shapes = np.zeros((count, n, n_modes))
+    done = np.zeros(count, dtype=bool)
+    p = LANCZOS_BLOCK
+    first = 4 * max(n_modes, p)
+    last = min(8 * max(n_modes, p), n // 2)
+    rows, cols = np.nonzero(np.any(k != 0, axis=0) | np.any(m != 0, axis=0))
+    kd = int(np.max(rows - cols, initial=0))
+    if first > last or 4 * (kd + 1) > n:
+        return lam, shapes, done
+    stiff = _band_lower(k, kd).reshape(kd + 1, count, n)
+    factors = np.zeros_like(stiff)
+    for i in range(count):
+        factor, info = dpbtrf(stiff[:, i], lower=1)
+        if info == 0:
+            factors[:, i], done[i] = factor, True
+    solved = np.nonzero(done)[0]
+    if not len(solved):
+        return lam, shapes, done
+    size = len(solved) * n
+    factor = factors[:, solved].reshape(kd + 1, size)
+    mass_band = _band_lower(m[solved], kd)
+
+    def inverse_form(z: NDArray) -> NDArray:
+        """C z for blocks z (B, n, p)."""
+        x, _ = dtbtrs(factor, z.reshape(size, -1), uplo="L", trans="T")
+        mx = np.column_stack([dsbmv(kd, 1.0, mass_band, x[:, j], lower=1)
+                              for j in range(x.shape[1])])
+        w, _ = dtbtrs(factor, mx, uplo="L", trans="N")
+        return w.reshape(len(solved), n, -1)
+
+    start = np.linalg.qr(np.random.default_rng(0).standard_normal((n, p)))[0]
+    basis = np.zeros((len(solved), last, n))  # orthonormal rows
+    images = np.zeros((len(solved), last, n))  # C applied to them
+    z = np.broadcast_to(start, (len(solved), n, p))
+    dim = 0
+    while True:
+        basis[:, dim : dim + p] = np.swapaxes(z, -1, -2)
+        w = inverse_form(z)
+        images[:, dim : dim + p] = np.swapaxes(w, -1, -2)
+        dim += p
+        if dim >= first and (dim - first) % n_modes == 0:
+            zz, cz = basis[:, :dim], images[:, :dim]
+            h = zz @ np.swapaxes(cz, -1, -2)
+            mu, y = np.linalg.eigh((h + np.swapaxes(h, -1, -2)) / 2)
+            mu, y = mu[:, ::-1][:, :n_modes], y[:, :, ::-1][:, :, :n_modes]
+            ritz = np.swapaxes(zz, -1, -2) @ y
+            residual = np.swapaxes(cz, -1, -2) @ y - ritz * mu[:, None, :]
+            converged = (np.max(np.linalg.norm(residual, axis=-2), axis=-1)
+                         <= LANCZOS_TOLERANCE * mu[:, 0]) & np.all(mu > 0.0, axis=-1)
+            if np.all(converged) or dim + n_modes > last:
+                break
+        zz = basis[:, :dim]
+        for _ in range(2):
+            w = w - np.swapaxes(zz, -1, -2) @ (zz @ w)
+        z = np.linalg.qr(w)[0]
+    x, _ = dtbtrs(factor, ritz.reshape(size, n_modes), uplo="L", trans="T")
+    x = x.reshape(len(solved), n, n_modes) / np.sqrt(mu)[:, None, :]  # x^T M x = 1
+    lam[solved], shapes[solved] = 1.0 / mu, _signed(x)
+    done[solved] = converged
+    return lam, shapes, done
 
 
 def _eigen_single(k: NDArray, m: NDArray, n_modes: int) -> tuple[NDArray, NDArray]:
