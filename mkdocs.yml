@@ -38,6 +38,7 @@ nav:
       - The seed's equations: theory/equations.md
       - Section: theory/section.md
       - Beam and rotor: theory/beam-and-rotor.md
+      - Dynamic inflow in the stability equations: theory/multiblade-inflow.md
   - Validation: validation.md
   - Validation status: validation-status.md
   - Findings of the seed: findings.md

@@ -124,7 +124,8 @@ def test_hover_roots_are_the_rigid_rotor_with_pitt_peters_inflow(gamma, nu, blad
 @pytest.mark.parametrize(("gamma", "nu"), CASES)
 def test_quasi_steady_inflow_gives_the_reduced_lock_number(gamma, nu):
     """Curtiss & Shupe 1971 / Peters 1974: apparent mass -> 0, cyclic flap damping
-    gamma* / 16 with gamma* = gamma / (1 + sigma a / (16 lambda)), within 8 lambda^2."""
+    gamma* / 16 with gamma* = gamma / (1 + sigma a / (16 lambda)), within lambda^2 (5e-4;
+    measured 7-8e-5)."""
     blades, ct = 4, 0.001
     rotor = hinged_rotor(gamma, nu, blades)
     eq = hover_equilibrium(rotor, ct)
@@ -142,6 +143,6 @@ def test_quasi_steady_inflow_gives_the_reduced_lock_number(gamma, nu):
     gstar = gamma / (1 + sigma_a / (16 * lam))
     for form in ("progressive", "regressive"):
         k = res.index(f"flap 1 {form}")
-        assert res.damping[k] == pytest.approx(gstar / 16, abs=8 * lam**2)
+        assert res.damping[k] == pytest.approx(gstar / 16, abs=lam**2)
     # and not the isolated blade's damping gamma/16
     assert res.damping[res.index("flap 1 regressive")] < 0.9 * gamma / 16
