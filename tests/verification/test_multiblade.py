@@ -40,6 +40,7 @@ from rotorelastic.stability.multiblade import (
     multiblade_stability,
     multiblade_system,
     multiblade_transform,
+    quasi_steady_inflow,
 )
 from rotorelastic.stability.trimmed import trimmed_stability
 from rotorelastic.study.analyses import stability_rotor
@@ -189,3 +190,31 @@ def test_bad_input(rotor, points):
         steady_mass_flow(dataclasses.replace(eq.flight, inflow=None))
     with pytest.raises(InputError, match="harmonics"):
         dynamic_inflow_stability(rotor, eq, InflowModel.PETERS_HE, harmonics=99)
+
+
+def test_vanishing_apparent_mass_returns_the_quasi_steady_inflow(rotor, points):
+    """Inflow time constants driven to zero: the coupled blade roots converge, as O(M), to
+    those of the system with the inflow eliminated algebraically (quasi-steady inflow),
+    to 1e-8 at a mass scale of 1e-8 (hover, constant coefficients)."""
+    eq = points[0.0].equilibrium
+    dyn = dynamic_inflow_stability(rotor, eq, method=StabilityMethod.CONSTANT)
+    coupling = dyn.coupling
+    psi = dyn.blade.psi
+    r, rd = eq.response.evaluate(psi)
+    *_, channels = inflow_linearization(rotor, eq.controls, eq.flight, psi, r, rd,
+                                        coupling.shapes)
+    reduced = np.linalg.eigvals(quasi_steady_inflow(dyn.system).system.mean())
+    errors = []
+    for scale in (1e-4, 1e-6, 1e-8):
+        fast = dataclasses.replace(coupling, dynamics=dataclasses.replace(
+            coupling.dynamics, mass=scale * coupling.dynamics.mass))
+        mb = multiblade_system(rotor, dyn.blade, channels, fast)
+        roots = np.linalg.eigvals(mb.system.mean())
+        near = [roots[np.argmin(np.abs(roots - z))] for z in reduced]
+        errors.append(max(abs(a - b) for a, b in zip(near, reduced, strict=True)))
+    assert errors[-1] < 1e-8
+    assert errors[0] / errors[1] == pytest.approx(100.0, rel=0.2)
+    # the quasi-steady inflow alone already takes most of the regressive lag's loss
+    _, alone = _isolated(rotor, eq, 72)
+    qs = multiblade_stability(quasi_steady_inflow(dyn.system), StabilityMethod.CONSTANT)
+    assert qs.damping[qs.index("lag 1 regressive")] < 0.95 * alone.lag_damping

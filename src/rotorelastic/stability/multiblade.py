@@ -61,6 +61,7 @@ Johnson, W., *Helicopter Theory*, Princeton, 1980, Ch. 8 and 12.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -289,6 +290,26 @@ class MultibladeResult(StabilityResult):
         return tuple(i for i, lab in enumerate(self.labels)
                      if lab.startswith(blade_mode + " ") and "#" not in lab)
 
+
+
+def quasi_steady_inflow(mb: MultibladeSystem) -> MultibladeSystem:
+    """The system with the inflow following the blades instantly (no apparent mass).
+
+    With M x' = -L^-1 x + G q the inflow rows read x' = A_xz z + A_xx x (A = M^-1 (...));
+    setting x' = 0 gives x = -A_xx^-1 A_xz z, independent of M, and the blades'
+    system z' = (A_zz - A_zx A_xx^-1 A_xz) z: the limit of the dynamic model as its time
+    constants go to zero (a singular perturbation: the blade roots converge as O(M)).
+    """
+    nx = len(mb.inflow_states)
+    if not nx:
+        return mb
+    a = mb.system.matrices
+    nz = a.shape[-1] - nx
+    a_zz, a_zx = a[:, :nz, :nz], a[:, :nz, nz:]
+    a_xz, a_xx = a[:, nz:, :nz], a[:, nz:, nz:]
+    reduced = a_zz - a_zx @ np.linalg.solve(a_xx, a_xz)
+    system = dataclasses.replace(mb.system, matrices=reduced)
+    return dataclasses.replace(mb, system=system, inflow_states=())
 
 
 def _forms(coords: tuple[MultibladeCoordinate, ...]) -> tuple[str, ...]:
@@ -545,4 +566,5 @@ __all__ = [
     "multiblade_stability",
     "multiblade_system",
     "multiblade_transform",
+    "quasi_steady_inflow",
 ]
