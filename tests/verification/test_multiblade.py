@@ -29,7 +29,7 @@ from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
 from rotorelastic.inflow.dynamic import InflowModel
 from rotorelastic.rotor import aero_loads, expand, modal_force
-from rotorelastic.rotor.inflow import _ShiftedInflow, inflow_linearization, steady_mass_flow
+from rotorelastic.rotor.inflow import ShiftedInflow, inflow_linearization, steady_mass_flow
 from rotorelastic.rotor.jacobian import tangent_jacobian
 from rotorelastic.stability.analysis import StabilityMethod, stability
 from rotorelastic.stability.linearize import linearize
@@ -134,7 +134,7 @@ def test_channels_equal_differences_of_the_seam(rotor, points):
     g = []
     for sign in (1.0, -1.0):
         shifted = dataclasses.replace(
-            flight, inflow=_ShiftedInflow(flight.inflow, np.full((3, *radius.shape), sign * h)))
+            flight, inflow=ShiftedInflow(flight.inflow, np.full((3, *radius.shape), sign * h)))
         g.append(modal_force(rotor, controls, shifted)(psi, r, rd))
     # forward differences of step 1e-7 (those of the blade's own aerodynamic tangents):
     # truncation ~1e-7 of the largest entry
@@ -218,3 +218,29 @@ def test_vanishing_apparent_mass_returns_the_quasi_steady_inflow(rotor, points):
     _, alone = _isolated(rotor, eq, 72)
     qs = multiblade_stability(quasi_steady_inflow(dyn.system), StabilityMethod.CONSTANT)
     assert qs.damping[qs.index("lag 1 regressive")] < 0.95 * alone.lag_damping
+
+
+@pytest.fixture(scope="module")
+def unsteady_hover(rotor, points):
+    from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option
+
+    aero = unsteady_option(rotor)
+    _, alone, ueq = analyse_unsteady(rotor, aero, points[0.0].equilibrium)
+    return aero, alone, ueq
+
+
+def test_unsteady_blades_uncoupled_and_differential(rotor, unsteady_hover):
+    """With the Leishman–Beddoes states: uncoupled forms are the isolated blade's, and the
+    Pitt–Peters inflow leaves the differential lag mode alone in hover (1e-10)."""
+    aero, alone, ueq = unsteady_hover
+    dyn = dynamic_inflow_stability(rotor, ueq, method=StabilityMethod.CONSTANT, aero=aero)
+    assert dyn.system.aero_states == dyn.blade.size - 2 * dyn.blade.n_modes > 0
+    uncoupled = multiblade_stability(multiblade_system(rotor, dyn.blade),
+                                     StabilityMethod.CONSTANT)
+    lag = alone.lag_damping
+    np.testing.assert_allclose(uncoupled.damping[list(uncoupled.forms("lag 1"))], lag,
+                               atol=1e-10)
+    res = dyn.result
+    assert res.damping[res.index("lag 1 differential")] == pytest.approx(lag, abs=1e-10)
+    assert res.damping[res.index("lag 1 regressive")] < 0.9 * lag
+    assert sum(lab.startswith("inflow") for lab in res.labels) == 2  # lambda_0, the pair

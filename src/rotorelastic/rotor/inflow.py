@@ -182,8 +182,9 @@ def steady_mass_flow(flight: Flight) -> MassFlow:
 
 
 @dataclass(frozen=True)
-class _ShiftedInflow:
-    """A steady inflow plus a given induced inflow at each evaluated point."""
+class ShiftedInflow:
+    """A steady inflow plus a given induced inflow at each evaluated point: ``shift``
+    broadcasts against the (instants, elements, Gauss points) the rotor evaluates."""
 
     base: InducedInflow | None
     shift: FloatArray
@@ -227,6 +228,10 @@ class InflowChannels:
         d g / d a_k (g the modal force of ``rotor.modal_force``).
     loads_r, loads_rd : ndarray (ns, n_shapes, n)
     loads_inflow : ndarray (ns, n_shapes, n_shapes)
+    state_forcing : ndarray (ns, n_a, n_shapes), optional
+        With aerodynamic states x (x' = ... - p x): d x' / d a_k at fixed x.
+    loads_states : ndarray (ns, n_shapes, n_a), optional
+        d L_k / d x.
     """
 
     psi: FloatArray
@@ -234,6 +239,8 @@ class InflowChannels:
     loads_r: FloatArray
     loads_rd: FloatArray
     loads_inflow: FloatArray
+    state_forcing: FloatArray | None = None
+    loads_states: FloatArray | None = None
 
 
 def inflow_linearization(
@@ -274,7 +281,7 @@ def inflow_linearization(
     shift[:, 1 + 2 * n:] = step * f[None]
     # the batch is (base instants, then instant-major directions): order the shifts alike
     shift = np.concatenate([shift[:, 0], shift[:, 1:].reshape(nq * n_dir, *radius.shape)])
-    batch_flight = dataclasses.replace(flight, inflow=_ShiftedInflow(flight.inflow, shift))
+    batch_flight = dataclasses.replace(flight, inflow=ShiftedInflow(flight.inflow, shift))
     loads = directional_aero_loads(rotor, controls, flight, state, dq, dqd, step,
                                    flight_of_batch=batch_flight)
     modal = generalized_load(model, loads.field_loads) @ rotor.basis
@@ -300,6 +307,7 @@ def inflow_linearization(
 __all__ = [
     "InflowChannels",
     "InflowCoupling",
+    "ShiftedInflow",
     "inflow_coupling",
     "inflow_linearization",
     "steady_mass_flow",

@@ -62,6 +62,7 @@ Johnson, W., *Helicopter Theory*, Princeton, 1980, Ch. 8 and 12.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 from dataclasses import dataclass, field
 
@@ -73,14 +74,17 @@ from rotorelastic.errors import InputError
 from rotorelastic.inflow.dynamic import InflowModel
 from rotorelastic.modes import ModeKind
 from rotorelastic.modes.vibration import KINDS
-from rotorelastic.rotor import RotorModel
+from rotorelastic.rotor import BladeState, RotorModel
 from rotorelastic.rotor.inflow import (
     InflowChannels,
     InflowCoupling,
+    ShiftedInflow,
     inflow_coupling,
     inflow_linearization,
     steady_mass_flow,
 )
+from rotorelastic.rotor.jacobian import modal_directions, structural_tangents
+from rotorelastic.rotor.unsteady import UnsteadyAero, evaluate_state
 from rotorelastic.stability.analysis import (
     StabilityMethod,
     StabilityResult,
@@ -93,6 +97,12 @@ from rotorelastic.stability.linearize import (
     PeriodicLinearSystem,
     first_order,
     system_from_matrices,
+)
+from rotorelastic.stability.unsteady import (
+    STATE_SCALE,
+    UnsteadyEquilibrium,
+    linearize_unsteady,
+    unsteady_equilibrium,
 )
 
 FloatArray = NDArray[np.float64]
@@ -176,18 +186,12 @@ class MultibladeSystem:
     blade_labels: tuple[str, ...]
 
 
-def _kron(a: NDArray, b: NDArray) -> NDArray:
-    """Batched Kronecker product (ns, p, q) x (m, m) -> (ns, p m, q m)."""
-    ns, p, q = a.shape
-    m = b.shape[0]
-    return (a[:, :, None, :, None] * b[None, None, :, None, :]).reshape(ns, p * m, q * m)
-
-
 def multiblade_system(
     rotor: RotorModel,
     blade: PeriodicLinearSystem,
     channels: InflowChannels | None = None,
     coupling: InflowCoupling | None = None,
+    state_scale: float = 1.0,
 ) -> MultibladeSystem:
     """Couple N copies of the single-blade system (and the inflow) in multiblade coordinates.
 
@@ -202,6 +206,9 @@ def multiblade_system(
         The blade's inflow couplings at ``blade.psi`` and the inflow model's description;
         both or neither (without them the blades are uncoupled and the system is the
         multiblade form of N independent blades).
+    state_scale : float
+        s of the blade system's aerodynamic states (x_sys = s x,
+        ``stability.unsteady.STATE_SCALE``), where it has them.
     """
     nb = int(rotor.blades)
     ns, m, n = blade.n_samples, blade.size, blade.n_modes
@@ -210,45 +217,72 @@ def multiblade_system(
     if (channels is None) != (coupling is None):
         raise InputError("channels/coupling", (channels is None, coupling is None),
                          "both the inflow channels and the coupling, or neither")
-    if coupling is not None and m != 2 * n:
-        raise InputError("aero", f"{m - 2 * n} aerodynamic states per blade",
-                         "dynamic inflow with the quasi-steady section loads (no states)")
+    if (coupling is not None and channels is not None and m != 2 * n
+            and (channels.state_forcing is None or channels.loads_states is None)):
+        raise InputError("channels", f"{m - 2 * n} aerodynamic states per blade",
+                         "the inflow channels of the aerodynamic states (unsteady_channels)")
     nx = 0 if coupling is None else coupling.n_states
     shift = ns // nb
     index = (np.arange(ns)[:, None] + shift * np.arange(nb)[None, :]) % ns  # (ns, nb)
     psi_b = blade.psi[:, None] + 2 * np.pi * np.arange(nb)[None, :] / nb
     size = nb * m + nx
-    a_ibc = np.zeros((ns, size, size))
-    for b in range(nb):
-        sl = slice(b * m, (b + 1) * m)
-        a_ibc[:, sl, sl] = blade.matrices[index[:, b]]
+    nm = nb * m
+    blocks = blade.matrices[index]  # (ns, nb, m, m): each blade's A at its azimuth
+    bx = np.zeros((ns, nb, m, nx))  # blade b's rows, inflow columns
+    xb = np.zeros((ns, nb, nx, m))  # inflow rows, blade b's columns
+    xx = np.zeros((ns, nx, nx))
     if coupling is not None and channels is not None:
         minv = np.linalg.inv(rotor.modal_mass)
         dyn = coupling.dynamics
         b_in = dyn.input_matrix
-        xs = slice(nb * m, size)
-        a_ibc[:, xs, xs] = dyn.state_matrix
+        xx[:] = dyn.state_matrix
         for b in range(nb):
             s_w = coupling.state_weights(psi_b[:, b])  # (ns, nf, nx)
-            l_w = coupling.load_weights(psi_b[:, b])  # (ns, nl, nf)
+            l_w = b_in @ coupling.load_weights(psi_b[:, b])  # (ns, nx, nf)
             k = index[:, b]
-            a_ibc[:, b * m + n:b * m + 2 * n, xs] = -minv @ channels.forcing[k] @ s_w
-            a_ibc[:, xs, b * m:b * m + n] = b_in @ l_w @ channels.loads_r[k]
-            a_ibc[:, xs, b * m + n:b * m + 2 * n] = b_in @ l_w @ channels.loads_rd[k]
-            a_ibc[:, xs, xs] += b_in @ l_w @ channels.loads_inflow[k] @ s_w
-    # z_ibc = Tr z_mbc:  Tr = T (x) I_m + T' (x) P, P taking displacements to rate slots
+            bx[:, b, n:2 * n] = -minv @ channels.forcing[k] @ s_w
+            xb[:, b, :, :n] = l_w @ channels.loads_r[k]
+            xb[:, b, :, n:2 * n] = l_w @ channels.loads_rd[k]
+            xx += l_w @ channels.loads_inflow[k] @ s_w
+            if m > 2 * n:
+                assert channels.state_forcing is not None and channels.loads_states is not None
+                bx[:, b, 2 * n:] = state_scale * channels.state_forcing[k] @ s_w
+                xb[:, b, :, 2 * n:] = l_w @ channels.loads_states[k] / state_scale
+    # z_ibc = Tr z_mbc with Tr = T (x) I_m + T' (x) P, P taking displacements to the rate
+    # slots (P^2 = 0): Tr^-1 = T^-1 (x) I_m - T^-1 T' T^-1 (x) P, and the blades' block
+    # Tr^-1 (A_ibc Tr - Tr') is formed blade by blade (A_ibc is block diagonal there)
     t, td, tdd = multiblade_transform(nb, blade.psi)
-    eye, p = np.eye(m), np.zeros((m, m))
+    ti = np.linalg.inv(t)
+    q = ti @ td @ ti
+    p = np.zeros((m, m))
     p[n:2 * n, :n] = np.eye(n)
-    tr = _kron(t, eye) + _kron(td, p)
-    tr_d = _kron(td, eye) + _kron(tdd, p)
-    nm = nb * m
-    a = np.zeros_like(a_ibc)
-    a[:, :nm, :nm] = np.linalg.solve(tr, a_ibc[:, :nm, :nm] @ tr - tr_d)
+
+    def p_left(x: NDArray) -> NDArray:  # P @ x on the last two axes: rows :n to n:2n
+        out = np.zeros_like(x)
+        out[..., n:2 * n, :] = x[..., :n, :]
+        return out
+
+    def mix(w: NDArray, x: NDArray) -> NDArray:  # sum_b w[k, j, b] x[k, b, ...]
+        return (w @ x.reshape(ns, nb, -1)).reshape(x.shape)
+
+    blocks_p = np.zeros_like(blocks)  # A P: columns n:2n to :n
+    blocks_p[..., :n] = blocks[..., n:2 * n]
+    right = (t[:, :, :, None, None] * blocks[:, :, None]
+             + td[:, :, :, None, None] * blocks_p[:, :, None])  # (ns, b, j', m, m)
+    zz = mix(ti, right) - p_left(mix(q, right))
+    # Tr^-1 Tr' = T^-1 T' (x) I_m + (T^-1 T'' - Q T') (x) P
+    zz -= ((ti @ td)[:, :, :, None, None] * np.eye(m)
+           + (ti @ tdd - q @ td)[:, :, :, None, None] * p)
+    a = np.zeros((ns, size, size))
+    a[:, :nm, :nm] = np.transpose(zz, (0, 1, 3, 2, 4)).reshape(ns, nm, nm)
     if nx:
-        a[:, :nm, nm:] = np.linalg.solve(tr, a_ibc[:, :nm, nm:])
-        a[:, nm:, :nm] = a_ibc[:, nm:, :nm] @ tr
-        a[:, nm:, nm:] = a_ibc[:, nm:, nm:]
+        a[:, :nm, nm:] = (mix(ti, bx) - p_left(mix(q, bx))).reshape(ns, nm, nx)
+        xb_p = np.zeros_like(xb)
+        xb_p[..., :n] = xb[..., n:2 * n]
+        xz = (np.swapaxes(t, 1, 2) @ xb.reshape(ns, nb, -1)
+              + np.swapaxes(td, 1, 2) @ xb_p.reshape(ns, nb, -1)).reshape(xb.shape)
+        a[:, nm:, :nm] = np.transpose(xz, (0, 2, 1, 3)).reshape(ns, nx, nm)
+        a[:, nm:, nm:] = xx
     # reorder (coordinate, blade state) to (displacements, rates, aero states), inflow
     na = m - 2 * n
     order = ([j * m + i for j in range(nb) for i in range(n)]
@@ -352,18 +386,17 @@ def _participation(coords, disp: ComplexArray, w: float) -> tuple[FloatArray, Fl
 
 
 def _labels(mb: MultibladeSystem, eta: ComplexArray, vec: ComplexArray,
-            is_structural: NDArray[np.bool_]):
+            holder: NDArray[np.int_]):
     """Labels, kinds, participation by kind and rotating frequency of each mode.
 
     As in the single-blade analysis, each (basis mode, form) names at most one mode: the
     assignment of largest participation among the structural modes; further structural
     modes take their dominant pair's name numbered ``#2``, ...
     """
-    nb, n, na = mb.blades, mb.blade_modes, mb.aero_states
+    nb, n = mb.blades, mb.blade_modes
     disp = vec[:nb * n].reshape(nb, n, -1)
     amp = np.abs(disp) ** 2
-    aero = np.sum(np.abs(vec[2 * nb * n:2 * nb * n + nb * na]) ** 2, axis=0)
-    inflow = np.sum(np.abs(vec[2 * nb * n + nb * na:]) ** 2, axis=0)
+    is_structural = holder == 0
     by_basis = amp.sum(axis=0).T  # (modes, n)
     by_basis = by_basis / np.maximum(by_basis.sum(axis=1, keepdims=True), 1e-300)
     fractions = by_basis @ mb.system.coordinate_fractions[:n]
@@ -387,7 +420,7 @@ def _labels(mb: MultibladeSystem, eta: ComplexArray, vec: ComplexArray,
     seen: dict[str, int] = {}
     for mode in range(vec.shape[1]):
         if not is_structural[mode]:
-            name = INFLOW_LABEL if inflow[mode] >= aero[mode] else "aero"
+            name = INFLOW_LABEL if holder[mode] == 2 else "aero"
             counts[name] += 1
             labels.append(f"{name} {counts[name]}")
             kinds.append(None)
@@ -417,25 +450,23 @@ def _differential_sign(mb: MultibladeSystem) -> FloatArray:
     return d
 
 
-def _structural(mb: MultibladeSystem, eta: ComplexArray, vec: ComplexArray) -> NDArray[np.bool_]:
-    """Which eigenvalues belong to the blades' motion: all but the (size - 2 N n) of
-    smallest structural share, a conjugate pair counted together.
+def _holders(mb: MultibladeSystem, vec: ComplexArray) -> NDArray[np.int_]:
+    """Which group of states holds each mode: 0 the blades' motion, 1 the aerodynamic
+    states, 2 the inflow states, by participation factors.
 
-    The share compares |dr|^2 |eta|^2 + |dr'|^2 (unit modal coordinates) with the
-    aerodynamic and inflow states. Counting, rather than a threshold, keeps it right where
-    the inflow follows the blades quasi-statically and both hold comparable amplitudes.
+    The participation of state j in mode i is |w_ij v_ji| (w the left eigenvectors, the
+    rows of V^-1), normalized over the states (Perez-Arriaga, Verghese & Schweppe 1982):
+    unlike eigenvector amplitudes it does not depend on the states' scales (the inflow in
+    Omega R, the aerodynamic states scaled by ``STATE_SCALE``), and a mode goes to the
+    group of largest total participation.
     """
-    nb, n = mb.blades, mb.blade_modes
-    s = np.sum(np.abs(vec[:nb * n]) ** 2, axis=0) * np.maximum(np.abs(eta), 1.0) ** 2
-    s = s + np.sum(np.abs(vec[nb * n:2 * nb * n]) ** 2, axis=0)
-    rest = np.sum(np.abs(vec[2 * nb * n:]) ** 2, axis=0)
-    share = s / np.maximum(s + rest, 1e-300)
-    others = mb.system.size - 2 * nb * n
-    held = np.ones(eta.size, dtype=bool)
-    # rank by share, conjugates (equal shares up to round-off) kept adjacent
-    order = np.lexsort((np.abs(eta.imag), np.round(share, 12)))
-    held[order[:others]] = False
-    return held
+    nb, n, na = mb.blades, mb.blade_modes, mb.aero_states
+    left = np.linalg.inv(vec)
+    part = np.abs(left.T * vec)  # (states, modes)
+    part /= np.maximum(part.sum(axis=0, keepdims=True), 1e-300)
+    edges = (0, 2 * nb * n, 2 * nb * n + nb * na, mb.system.size)
+    groups = np.stack([part[lo:hi].sum(axis=0) for lo, hi in itertools.pairwise(edges)])
+    return np.argmax(groups, axis=0)
 
 
 def _floquet(mb: MultibladeSystem, steps: int | None) -> tuple[ComplexArray, ComplexArray]:
@@ -474,7 +505,7 @@ def multiblade_stability(
         eta, vec = np.linalg.eig(mb.system.mean())
     else:
         eta, vec = _floquet(mb, steps)
-    held = _structural(mb, eta, vec)
+    held = _holders(mb, vec)
     keep = eta.imag >= -1e-9
     eta, vec, held = eta[keep], vec[:, keep], held[keep]
     order = np.lexsort((eta.real, np.round(eta.imag, 9)))
@@ -482,6 +513,83 @@ def multiblade_stability(
     labels, kinds, fractions, rotating = _labels(mb, eta, vec, held)
     return MultibladeResult(eta, vec, labels, kinds, fractions, method,
                             np.exp(mb.system.period * eta), blade_frequency=rotating)
+
+
+def unsteady_channels(
+    rotor: RotorModel,
+    aero: UnsteadyAero,
+    equilibrium: UnsteadyEquilibrium,
+    samples: int,
+    shapes: tuple,
+    step: float = 1e-7,
+) -> InflowChannels:
+    """The blade's inflow channels with the Leishman–Beddoes states, at ``samples``
+    azimuths of the equilibrium's state grid.
+
+    Forward differences (``step``) of the LB aerodynamic modal loads, of the state rates
+    x' = E u - p x and of the load integrals (from the LB section loads) in the physical
+    directions of the modal coordinates and rates (``rotor.jacobian.modal_directions``),
+    in each aerodynamic state and in each inflow shape; separated-flow states, where the
+    equilibrium has them, frozen as in ``stability.unsteady.linearize_unsteady``.
+    """
+    grid = equilibrium.psi.size
+    if samples < 2 or grid % samples:
+        raise InputError("samples", samples, f"a divisor of the state grid ({grid})")
+    sel = np.arange(samples) * (grid // samples)
+    psi = equilibrium.psi[sel]
+    r, rd = equilibrium.response.evaluate(psi)
+    x = np.asarray(equilibrium.states[sel], dtype=float)
+    nq, n = r.shape
+    xshape = x.shape[1:]
+    na = int(np.prod(xshape))
+    nf = len(shapes)
+    model = rotor.beam
+    radius = model.blade.hub_length / model.blade.radius + model.geometry[:, 0].reshape(
+        model.weights.shape)
+    f = np.stack([np.broadcast_to(s(radius), radius.shape) for s in shapes])
+    n_dir = 1 + 2 * n + na + nf
+    # physical directions of dr, dr' (the tangent linearization's: the axial DOF follow
+    # their linearized condensation); the states and inflow directions move nothing
+    *_, state, _, _, g_q, e_d, w_q = structural_tangents(rotor, equilibrium.controls, psi,
+                                                         r, rd)
+    dq, dqd = modal_directions(g_q, e_d, w_q)  # (nq, 2n, nd)
+    nd = dq.shape[-1]
+    qq = np.repeat(state.q[:, None], n_dir, axis=1)
+    qqd = np.repeat(state.qd[:, None], n_dir, axis=1)
+    qq[:, 1:1 + 2 * n] += step * dq
+    qqd[:, 1:1 + 2 * n] += step * dqd
+    xx = np.repeat(x.reshape(nq, 1, na), n_dir, axis=1)
+    xx[:, 1 + 2 * n:1 + 2 * n + na] += step * np.eye(na)
+    shift = np.zeros((nq, n_dir, *radius.shape))
+    shift[:, 1 + 2 * n + na:] = step * f[None]
+    flight = dataclasses.replace(equilibrium.flight, inflow=ShiftedInflow(
+        equilibrium.flight.inflow, shift.reshape(nq * n_dir, *radius.shape)))
+    stall = None if equilibrium.stall is None else equilibrium.stall.take(
+        np.repeat(sel, n_dir))
+    batch = BladeState(np.repeat(psi, n_dir), qq.reshape(-1, nd), qqd.reshape(-1, nd),
+                       np.zeros((nq * n_dir, nd)), np.repeat(state.pitch, n_dir))
+    ev = evaluate_state(rotor, aero, equilibrium.controls, flight, batch,
+                        xx.reshape(nq * n_dir, *xshape), structure=False, stall=stall)
+    weight = rotor.aero_weight
+    assert weight is not None  # set in RotorModel.__post_init__
+    fz = ev.sections.force_rotating[..., 2] * weight * model.weights
+    integrals = np.einsum("peg,keg->pk", fz, f).reshape(nq, n_dir, nf)
+    residual = ev.residual.reshape(nq, n_dir, n)
+    rate = ev.state_rate.reshape(nq, n_dir, na)
+
+    def d(values, lo, hi):
+        return np.transpose((values[:, lo:hi] - values[:, :1]) / step, (0, 2, 1))
+
+    a0 = 1 + 2 * n + na
+    return InflowChannels(
+        psi,
+        forcing=d(residual, a0, n_dir),
+        loads_r=d(integrals, 1, 1 + n),
+        loads_rd=d(integrals, 1 + n, 1 + 2 * n),
+        loads_inflow=d(integrals, a0, n_dir),
+        state_forcing=d(rate, a0, n_dir),
+        loads_states=d(integrals, 1 + 2 * n, a0),
+    )
 
 
 @dataclass(frozen=True, eq=False)
@@ -516,13 +624,14 @@ def multiblade_samples(samples: int, blades: int) -> int:
 
 def dynamic_inflow_stability(
     rotor: RotorModel,
-    equilibrium: Equilibrium,
+    equilibrium: Equilibrium | UnsteadyEquilibrium,
     model: InflowModel = InflowModel.PITT_PETERS,
     method: StabilityMethod = StabilityMethod.FLOQUET,
     *,
     harmonics: int = 1,
     max_radial: int | None = None,
     samples: int = 72,
+    aero: UnsteadyAero | None = None,
 ) -> DynamicInflowStability:
     """Stability of the N blades coupled through the dynamic inflow, about an equilibrium.
 
@@ -541,10 +650,24 @@ def dynamic_inflow_stability(
     method : StabilityMethod
     samples : int
         Azimuths per rev, rounded up to a multiple of 2 N.
+    aero : UnsteadyAero, optional
+        Leishman–Beddoes loads with their states in each blade's equations (the
+        equilibrium re-solved with them at its controls, as ``analyse_unsteady``, unless
+        it is an ``UnsteadyEquilibrium``); the inflow drives the states through the
+        blade's angle of attack.
     """
     ns = multiblade_samples(samples, rotor.blades)
     coupling = inflow_coupling(rotor, model, steady_mass_flow(equilibrium.flight), harmonics,
                                max_radial)
+    if aero is not None:
+        ueq = (equilibrium if isinstance(equilibrium, UnsteadyEquilibrium) else
+               unsteady_equilibrium(rotor, aero, equilibrium.controls, equilibrium.flight,
+                                    quasi_steady=equilibrium))
+        blade = linearize_unsteady(rotor, aero, ueq, samples=ns)
+        channels = unsteady_channels(rotor, aero, ueq, ns, coupling.shapes)
+        system = multiblade_system(rotor, blade, channels, coupling, state_scale=STATE_SCALE)
+        return DynamicInflowStability(blade, coupling, system,
+                                      multiblade_stability(system, method))
     psi = np.arange(ns) * 2 * np.pi / ns
     r, rd = equilibrium.response.evaluate(psi)
     k, c, channels = inflow_linearization(rotor, equilibrium.controls, equilibrium.flight,
@@ -567,4 +690,5 @@ __all__ = [
     "multiblade_system",
     "multiblade_transform",
     "quasi_steady_inflow",
+    "unsteady_channels",
 ]
