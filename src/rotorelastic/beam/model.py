@@ -351,16 +351,25 @@ class BladeModel:
         return sps.csr_matrix((np.ones(len(rows)), (rows, idx[rows])), shape=(len(idx), self.n_dof))
 
     @cached_property
+    def _matrix_dofs(self) -> NDArray:
+        """The element DOF (of the 23) that are free in some element. The others (the
+        shear DOF under ``ShearModel.NONE``) are constrained in every element, so the
+        element matrices leave out their rows and columns."""
+        return np.nonzero(np.any(self.element_dofs >= 0, axis=0))[0]
+
+    @cached_property
     def _scatter_matrix(self) -> sps.csr_matrix:
-        """Sparse map from element matrices (flattened) to the global matrix (flattened)."""
+        """Sparse map from element matrices (flattened, on ``_matrix_dofs``) to the global
+        matrix (flattened)."""
         n = self.n_dof
-        e = self.element_dofs
-        ii = np.repeat(e[:, :, None], N_ELEMENT_DOFS, axis=2).ravel()
-        jj = np.repeat(e[:, None, :], N_ELEMENT_DOFS, axis=1).ravel()
+        e = self.element_dofs[:, self._matrix_dofs]
+        d = e.shape[1]
+        ii = np.repeat(e[:, :, None], d, axis=2).ravel()
+        jj = np.repeat(e[:, None, :], d, axis=1).ravel()
         keep = np.nonzero((ii >= 0) & (jj >= 0))[0]
         return sps.csr_matrix(
             (np.ones(len(keep)), (ii[keep] * n + jj[keep], keep)),
-            shape=(n * n, e.size * N_ELEMENT_DOFS),
+            shape=(n * n, e.size * d),
         )
 
     def rotor_speed_ratio(self, rotor_speed: float | NDArray | None) -> NDArray:
@@ -405,12 +414,26 @@ class BladeModel:
         flat = density.reshape((*density.shape[:-2], -1, 1))
         return np.matmul(self._weighted_shape_t, flat)[..., 0]
 
+    @cached_property
+    def _matrix_shape(self) -> NDArray:
+        """S on the element DOF of ``_matrix_dofs``: (n_elements, n_gauss, 14, d)."""
+        return np.ascontiguousarray(self.shape[..., self._matrix_dofs])
+
+    @cached_property
+    def _weighted_matrix_shape_t(self) -> NDArray:
+        """(w S)^T on ``_matrix_dofs``, stacked over the Gauss points:
+        (n_elements, d, n_gauss * 14)."""
+        ne, ng, nf, nd = self._matrix_shape.shape
+        ws = self._matrix_shape * self.weights[:, :, None, None]
+        return np.ascontiguousarray(np.transpose(ws, (0, 3, 1, 2)).reshape(ne, nd, ng * nf))
+
     def integrate_matrix(self, density: NDArray) -> NDArray:
-        """Element matrices int S^T J S dx (..., n_elements, 23, 23) of point Jacobians
-        (..., n_elements, n_gauss, 14, 14)."""
-        js = np.matmul(density, self.shape)  # (..., e, g, 14, 23)
+        """Element matrices int S^T J S dx (..., n_elements, d, d) of point Jacobians
+        (..., n_elements, n_gauss, 14, 14), on the d element DOF of ``_matrix_dofs`` (all
+        23 with shear DOF, 15 without)."""
+        js = np.matmul(density, self._matrix_shape)  # (..., e, g, 14, d)
         flat = js.reshape((*js.shape[:-4], js.shape[-4], -1, js.shape[-1]))
-        return np.matmul(self._weighted_shape_t, flat)
+        return np.matmul(self._weighted_matrix_shape_t, flat)
 
     def scatter_vector(self, ve: NDArray) -> NDArray:
         """Sum element vectors (..., n_elements, 23) into free-DOF vectors (..., n_dof)."""
@@ -419,9 +442,10 @@ class BladeModel:
         return out.reshape((*ve.shape[:-2], self.n_dof))
 
     def scatter_matrix(self, me: NDArray) -> NDArray:
-        """Sum element matrices (..., n_elements, 23, 23) into (..., n_dof, n_dof)."""
+        """Sum element matrices (..., n_elements, d, d) of :meth:`integrate_matrix` into
+        (..., n_dof, n_dof)."""
         batch = me.shape[:-3]
-        flat = me.reshape((-1, me.shape[-3] * N_ELEMENT_DOFS**2))
+        flat = me.reshape((-1, me.shape[-3] * me.shape[-1] ** 2))
         out = (self._scatter_matrix @ flat.T).T
         return out.reshape((*batch, self.n_dof, self.n_dof))
 
@@ -685,6 +709,7 @@ def assemble(
     pitch: float | NDArray | None = None,
     field_loads: NDArray | None = None,
     tangents: bool = True,
+    damping: bool = True,
 ) -> BeamSystem:
     """Nonlinear residual and exact tangents of the blade at a state.
 
@@ -710,6 +735,9 @@ def assemble(
     tangents : bool
         Form the stiffness (and, with ``rates``, damping and mass) matrices; without
         them only the residual (and root reaction) is evaluated, much faster.
+    damping : bool
+        With ``rates``, also form the damping (Coriolis) matrix; False leaves it None
+        (the real modes need the stiffness and mass alone).
 
     Returns
     -------
@@ -786,7 +814,7 @@ def assemble(
         me = model.integrate_matrix(j[..., :n_g, :, :].reshape((*shp, nf, nf)))
         if npt:
             me = me.copy()
-            sp_ = model.point_shape
+            sp_ = model.point_shape[..., model._matrix_dofs]
             pm = np.swapaxes(sp_, -1, -2) @ j[..., n_g:, :, :] @ sp_
             for k, el in enumerate(model.point_element):
                 me[..., el, :, :] += pm[..., k, :, :]
@@ -794,7 +822,7 @@ def assemble(
 
     mats = [
         matrix(j) if wanted and j is not None else None
-        for j, wanted in ((j_f, tangents), (j_fd, rates), (j_fdd, rates))
+        for j, wanted in ((j_f, tangents), (j_fd, rates and damping), (j_fdd, rates))
     ]
     k_s = model.root_springs
     if k_s is not None:

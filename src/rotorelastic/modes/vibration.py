@@ -234,7 +234,8 @@ def _eigen_lanczos(
     O(n b) per vector: the beam's matrices couple only the DOF of neighbouring
     elements); the Rayleigh-Ritz values of C on that space are the largest
     mu = 1 / lambda. The inverse-form spectrum falls off as 1 / lambda, so a space of
-    ``4 n_modes`` vectors resolves the lowest modes to round-off; it grows by
+    ``3 n_modes`` to ``4 n_modes`` vectors resolves the lowest modes to round-off; it
+    starts at ``3 n_modes`` and grows by
     ``n_modes`` while a residual is above ``LANCZOS_TOLERANCE``, up to ``8 n_modes``
     (and n / 2: a smaller pencil is left to the dense solver).
     The pencils are solved together, the B Cholesky factors stacked as one band matrix.
@@ -255,7 +256,7 @@ def _eigen_lanczos(
     shapes = np.zeros((count, n, n_modes))
     done = np.zeros(count, dtype=bool)
     p = LANCZOS_BLOCK
-    first = 4 * max(n_modes, p)
+    first = 3 * max(n_modes, p)
     last = min(8 * max(n_modes, p), n // 2)
     rows, cols = np.nonzero(np.any(k != 0, axis=0) | np.any(m != 0, axis=0))
     kd = int(np.max(rows - cols, initial=0))
@@ -392,9 +393,11 @@ def inextensible(model: BladeModel) -> BladeModel:
     return dataclasses.replace(model, stiffness=k)
 
 
-def _tangents(model: BladeModel, q: NDArray, rotor_speed, stretch: bool):
-    """Tangent system at q: the blade's own, or the linear (inextensible) one."""
-    system = assemble(model, q, rotor_speed=rotor_speed)
+def _tangents(model: BladeModel, q: NDArray, rotor_speed, stretch: bool,
+              damping: bool = True):
+    """Tangent system at q: the blade's own, or the linear (inextensible) one; without
+    ``damping`` the Coriolis matrix is not formed."""
+    system = assemble(model, q, rotor_speed=rotor_speed, damping=damping)
     if stretch:
         return system
     # the tension of the stiffened blade in the bending rows, the blade's own EA in the
@@ -562,7 +565,7 @@ def fan_plot(
     speeds = np.asarray(rotor_speeds, dtype=float).ravel()
     n_modes = min(int(n_modes), model.n_dof)
     q = newton(model, speeds)[0] if stretch else tension_state(model, speeds)
-    system = _tangents(model, q, speeds, stretch)
+    system = _tangents(model, q, speeds, stretch, damping=coriolis)
     if coriolis:
         freq, _, shapes = _complex_eigen(system.stiffness, system.damping, system.mass, n_modes)
         lam = freq**2
