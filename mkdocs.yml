@@ -39,6 +39,7 @@ nav:
       - Section: theory/section.md
       - Beam and rotor: theory/beam-and-rotor.md
       - Dynamic inflow in the stability equations: theory/multiblade-inflow.md
+      - Dynamic stall in the rotor: theory/dynamic-stall-rotor.md
   - Validation: validation.md
   - Validation status: validation-status.md
   - Findings of the seed: findings.md

@@ -65,6 +65,7 @@ class AeroChoice(enum.StrEnum):
 
     QUASI_STEADY = "quasi-steady"
     UNSTEADY = "unsteady"
+    DYNAMIC_STALL = "dynamic-stall"
 
 
 class MethodChoice(enum.StrEnum):

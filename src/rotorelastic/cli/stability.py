@@ -33,7 +33,7 @@ if TYPE_CHECKING:
     from rotorelastic.section import ShearModel
     from rotorelastic.stability.analysis import StabilityMethod
 
-AERO_CHOICES = ("quasi-steady", "unsteady")
+AERO_CHOICES = ("quasi-steady", "unsteady", "dynamic-stall")
 
 
 def _range(name: str, text: str) -> np.ndarray:
@@ -132,8 +132,9 @@ def stability(
     how = _enum("--method", method, StabilityMethod, "floquet, constant")
     trim_note = ""
     if trim_kind is None:
-        trim_kind = TrimChoice.WIND_TUNNEL if aero == "unsteady" else TrimChoice.PROPULSIVE
-        if aero == "unsteady":
+        trim_kind = (TrimChoice.WIND_TUNNEL if aero != "quasi-steady"
+                     else TrimChoice.PROPULSIVE)
+        if aero != "quasi-steady":
             trim_note = " (the default with unsteady aerodynamics)"
     rows = stability_rows(cfg, mus, cts, aero, shear_model, how, str(trim_kind),
                           progress=not json_out, inflow=None if inflow is None else str(inflow),

@@ -48,6 +48,22 @@ class Aerodynamics(enum.Enum):
 
     QUASI_STEADY = "quasi-steady"
     UNSTEADY = "unsteady"
+    DYNAMIC_STALL = "dynamic-stall"
+
+    @property
+    def has_states(self) -> bool:
+        """Leishman–Beddoes states (attached flow, or with dynamic stall)."""
+        return self is not Aerodynamics.QUASI_STEADY
+
+    def option(self, rotor):
+        """The rotor's ``UnsteadyAero`` of this choice (None for quasi-steady)."""
+        from rotorelastic.stability.unsteady import dynamic_stall_option, unsteady_option
+
+        if self is Aerodynamics.UNSTEADY:
+            return unsteady_option(rotor)
+        if self is Aerodynamics.DYNAMIC_STALL:
+            return dynamic_stall_option(rotor)
+        return None
 
 
 class TrimKind(enum.Enum):
@@ -146,7 +162,9 @@ def advance_ratio_sweep(
     """Stability points over ``ct_sigma`` x ``mu`` (mu fastest), modes tracked along mu.
 
     ``trim`` defaults to propulsive with quasi-steady and wind-tunnel with unsteady
-    aerodynamics; ``inflow`` to the case's ``flight.inflow``; ``dynamic_inflow`` (and the
+    aerodynamics (unsteady: Leishman–Beddoes attached flow; dynamic-stall: with its separated
+    flow and stall states, on an airfoil table that stalls); ``inflow`` to the case's
+    ``flight.inflow``; ``dynamic_inflow`` (and the
     Peters–He ``inflow_harmonics``) to the case's ``flight.dynamic_inflow``: with a model
     the stability is that of the N blades coupled through its inflow states
     (``stability.multiblade``, labels such as ``"lag 1 regressive"``); ``progress()`` is
@@ -167,13 +185,9 @@ def advance_ratio_sweep(
     aero = aero_model
     method = _choice(StabilityMethod, method, "method")
     trim = _choice(TrimKind, trim, "trim") if trim is not None else (
-        TrimKind.WIND_TUNNEL if aero is Aerodynamics.UNSTEADY else TrimKind.PROPULSIVE)
+        TrimKind.WIND_TUNNEL if aero.has_states else TrimKind.PROPULSIVE)
     if case.rotor is None:
         raise InputError("rotor", "(missing)", "the case needs a rotor (or preset: model_rotor)")
-    if coupled.choice is not PerturbationInflow.NONE and aero is not Aerodynamics.QUASI_STEADY:
-        raise InputError("--dynamic-inflow", coupled.choice.value,
-                         "none with --aero unsteady (dynamic inflow takes quasi-steady "
-                         "section loads)")
     tick = progress or (lambda: None)
     if trim is TrimKind.PROPULSIVE:
         return _propulsive(case, mu, ct_sigma, shear, method, tick, steady, aero_model, coupled)
@@ -188,16 +202,24 @@ class DynamicChoice:
     harmonics: int = 1
 
     def analyse(self, rotor, equilibrium, method: StabilityMethod,
-                reference: StabilityResult | None):
-        """The modes about an equilibrium: single blade, or the coupled multiblade system."""
+                reference: StabilityResult | None, aero=None):
+        """The modes about an equilibrium: single blade, or the coupled multiblade system;
+        with an ``UnsteadyAero`` the equilibrium is re-solved with its states first
+        (``stability.unsteady.analyse_unsteady``)."""
         from rotorelastic.stability.equilibrium import analyse
         from rotorelastic.stability.multiblade import dynamic_inflow_stability
+        from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_equilibrium
 
         model = self.choice.model()
         if model is None:
-            return analyse(rotor, equilibrium, method, reference)[1]
+            if aero is None:
+                return analyse(rotor, equilibrium, method, reference)[1]
+            return analyse_unsteady(rotor, aero, equilibrium, method, reference)[1]
+        if aero is not None:
+            equilibrium = unsteady_equilibrium(rotor, aero, equilibrium.controls,
+                                               equilibrium.flight, quasi_steady=equilibrium)
         return dynamic_inflow_stability(rotor, equilibrium, model, method,
-                                        harmonics=self.harmonics).result
+                                        harmonics=self.harmonics, aero=aero).result
 
 
 def stability_point(
@@ -250,7 +272,7 @@ def _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick,
                  coupled: DynamicChoice = DynamicChoice()) -> list[StabilityPoint]:
     from rotorelastic.stability.equilibrium import drag_shaft_tilt
     from rotorelastic.stability.trimmed import trimmed_equilibrium
-    from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option, unsteady_trim
+    from rotorelastic.stability.unsteady import unsteady_trim
     from rotorelastic.study.analyses import stability_rotor
     from rotorelastic.trim import WindTunnelTrim
     from rotorelastic.trim import trim as trim_rotor
@@ -264,12 +286,12 @@ def _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick,
             start = time.perf_counter()
             tilt = drag_shaft_tilt(float(m), float(cts) * rotor.solidity, drag)
             target = WindTunnelTrim(float(cts), tilt)
-            if aero is Aerodynamics.UNSTEADY:  # trimmed with the LB loads (load correction)
-                lb = unsteady_option(rotor)
+            if aero.has_states:  # trimmed with the LB loads (load correction)
+                lb = aero.option(rotor)
                 solution = unsteady_trim(rotor, lb, float(m), target, _settings(steady),
                                          initial=initial).solution
                 eq = trimmed_equilibrium(solution)
-                _, res, _ = analyse_unsteady(rotor, lb, eq, method, reference)
+                res = coupled.analyse(rotor, eq, method, reference, aero=lb)
             else:
                 solution = trim_rotor(rotor, float(m), target, _settings(steady),
                                       initial=initial)
@@ -291,11 +313,11 @@ def _propulsive(case, mu, ct_sigma, shear, method, tick,
     from rotorelastic.stability.trimmed import trimmed_stability
     from rotorelastic.study.analyses import stability_rotor
 
+    if aero.has_states:
+        return _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady, aero,
+                                    coupled)
     if coupled.choice is not PerturbationInflow.NONE:
         return _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady, coupled)
-
-    if aero is Aerodynamics.UNSTEADY:
-        return _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady)
 
     if case.vehicle is None:
         raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
@@ -354,13 +376,14 @@ def _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady: SteadyI
     return points
 
 
-def _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick,
-                         steady: SteadyInflow) -> list[StabilityPoint]:
-    """Propulsive trim with the Leishman–Beddoes loads (load correction), then the
-    unsteady stability point about it; in hover a thrust trim at zero tilt."""
+def _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady: SteadyInflow,
+                         aero: Aerodynamics, coupled: DynamicChoice) -> list[StabilityPoint]:
+    """Propulsive trim with the Leishman–Beddoes loads (load correction; with dynamic
+    stall's if chosen), then the unsteady stability point about it; in hover a thrust
+    trim at zero tilt."""
     from rotorelastic.config.vehicle import build_vehicle
     from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO, trimmed_equilibrium
-    from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option, unsteady_trim
+    from rotorelastic.stability.unsteady import unsteady_trim
     from rotorelastic.study.analyses import stability_rotor
     from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
 
@@ -368,7 +391,7 @@ def _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick,
         raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
     rotor = stability_rotor(case, shear)
     vehicle = build_vehicle(case)
-    lb = unsteady_option(rotor)
+    lb = aero.option(rotor)
     points = []
     for cts in ct_sigma:
         reference, initial = None, None
@@ -382,11 +405,10 @@ def _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick,
                                         else None)
             ut = unsteady_trim(rotor, lb, float(m), target, _settings(steady), initial=guess)
             tr = ut.solution
-            _, res, _ = analyse_unsteady(rotor, lb, trimmed_equilibrium(tr), method, reference)
+            res = coupled.analyse(rotor, trimmed_equilibrium(tr), method, reference, aero=lb)
             reference, initial = res, tr.variable_history[-1]
-            points.append(StabilityPoint.of(m, cts, method, Aerodynamics.UNSTEADY,
-                                            TrimKind.PROPULSIVE, res, tr.shaft_tilt,
-                                            tr.controls))
+            points.append(StabilityPoint.of(m, cts, method, aero, TrimKind.PROPULSIVE, res,
+                                            tr.shaft_tilt, tr.controls, coupled.choice))
             _done(points[-1], start)
             tick()
     return points
