@@ -17,6 +17,7 @@ from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.rotor import expand, modal_force
 from rotorelastic.stability.multiblade import dynamic_inflow_stability
 from rotorelastic.stability.trimmed import trimmed_equilibrium, trimmed_stability
+from rotorelastic.stability.unsteady import unsteady_equilibrium, unsteady_option, unsteady_trim
 from rotorelastic.study.analyses import stability_rotor
 from rotorelastic.trim import PropulsiveTrim, trim
 
@@ -96,4 +97,23 @@ def test_dynamic_inflow_stability_mu035(benchmark, model):
     rotor, _, point = model
     dyn = benchmark.pedantic(dynamic_inflow_stability, args=(rotor, point.equilibrium),
                              rounds=3, warmup_rounds=1)
+    assert dyn.lag_damping > 0
+
+
+def _unsteady_dynamic_inflow_point(rotor, vehicle):
+    lb = unsteady_option(rotor)
+    solution = unsteady_trim(rotor, lb, MU, PropulsiveTrim(vehicle, CT_SIGMA)).solution
+    eq = trimmed_equilibrium(solution)
+    ueq = unsteady_equilibrium(rotor, lb, eq.controls, eq.flight, quasi_steady=eq)
+    return dynamic_inflow_stability(rotor, ueq, aero=lb)
+
+
+def test_trimmed_unsteady_point_with_dynamic_inflow_mu035(benchmark, model):
+    """The issue's point: propulsive trim carrying the Leishman–Beddoes loads, the
+    equilibrium with the LB states, then the four blades, their LB states and the three
+    Pitt–Peters states in multiblade coordinates."""
+    rotor, vehicle, _ = model
+    dyn = benchmark.pedantic(_unsteady_dynamic_inflow_point, args=(rotor, vehicle), rounds=1)
+    benchmark.extra_info["lag_damping_per_rev"] = dyn.lag_damping
+    benchmark.extra_info["states"] = dyn.system.system.size
     assert dyn.lag_damping > 0

@@ -37,7 +37,9 @@ TARGETS = (
     Target("propulsive trim, mu = 0.35", "bench_targets.py::test_propulsive_trim_mu035", 0.3),
     Target("unsteady (Leishman-Beddoes) stability point", "bench_stability_unsteady.py::"
            "test_unsteady_point", 0.5),
-    Target("trimmed point with dynamic inflow (Pitt-Peters, quasi-steady loads), mu = 0.35",
+    Target("trimmed point with dynamic inflow and unsteady (LB) loads, mu = 0.35",
+           "bench_targets.py::test_trimmed_unsteady_point_with_dynamic_inflow_mu035", 1.0),
+    Target("the same with quasi-steady loads (Pitt-Peters inflow)",
            "bench_targets.py::test_trimmed_point_with_dynamic_inflow_mu035", 1.0),
     Target("33-speed fan plot, speed-up over pyBmodes at equal accuracy (1e-4)",
            "bench_fanplot_pybmodes.py::test_fan_plot_beside_pybmodes", 5.0, "x",
