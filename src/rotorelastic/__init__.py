@@ -18,6 +18,7 @@ rotorelastic`` stays light)::
     rotor = build_rotor_model(case)                # the rotor the solvers use
     result = trim_rotor(rotor, mu, PropulsiveTrim(...))  # or WindTunnelTrim(ct_sigma)
     point = stability_point(case, 0.3)            # trim + modes at one condition
+    point = stability_point(case, 0.3, dynamic_inflow="pitt-peters", aero="unsteady")
     points = advance_ratio_sweep(case, mus, [0.08])  # stability: StabilityPoint records
     data = points_dataset(points)                  # xarray, CF units and long names
 """
@@ -49,6 +50,7 @@ _PUBLIC = {
     "WindTunnelTrim": "rotorelastic.trim",
     "TrimSettings": "rotorelastic.trim",
     "trimmed_stability": "rotorelastic.stability",
+    "dynamic_inflow_stability": "rotorelastic.stability",
     "advance_ratio_sweep": "rotorelastic.study",
     "stability_point": "rotorelastic.study",
     "points_dataset": "rotorelastic.study",

@@ -41,3 +41,26 @@ def test_every_damping_is_unchanged(point):
     for label, (damping, frequency) in PINNED[point].items():
         assert ours[label][0] == pytest.approx(damping, rel=1e-8, abs=1e-10), label
         assert ours[label][1] == pytest.approx(frequency, rel=1e-8, abs=1e-10), label
+
+
+DYNAMIC = json.loads((Path(__file__).parents[1] / "data" / "regression" /
+                      "dynamic_inflow_dampings.json").read_text())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("point", sorted(DYNAMIC))
+def test_dynamic_inflow_dampings_are_unchanged(point):
+    """The multiblade modes with Pitt–Peters inflow (lag 1 and flap 1 in every form, the
+    inflow modes) at two trimmed points, pinned as above (computed by this package)."""
+    from rotorelastic.stability.multiblade import dynamic_inflow_stability
+
+    layup, mu = point.split("@")
+    case = load_case_data({"preset": "model_rotor", "section": {"layup": layup}})
+    rotor = stability_rotor(case, ShearModel(case.shear))
+    eq = trimmed_stability(rotor, build_vehicle(case), 0.08, float(mu)).equilibrium
+    result = dynamic_inflow_stability(rotor, eq).result
+    ours = {lab: (float(d), float(f))
+            for lab, d, f in zip(result.labels, result.damping, result.frequency, strict=True)}
+    for label, (damping, frequency) in DYNAMIC[point].items():
+        assert ours[label][0] == pytest.approx(damping, rel=1e-8, abs=1e-10), label
+        assert ours[label][1] == pytest.approx(frequency, rel=1e-8, abs=1e-10), label

@@ -14,6 +14,10 @@ Public API::
     damping_contributions(rotor, equilibrium, mode) -> DampingContributions (.to_xarray())
     point_sensitivity(rotor, trimmed_point, parameters) -> Sensitivity (.to_xarray())
     standard_parameters(rotor): K[i,j], k_h, k_v, lock_number, precone, pretwist, c_d0, ...
+    # the N blades coupled through dynamic inflow, in multiblade coordinates
+    dynamic_inflow_stability(rotor, equilibrium, InflowModel, method, aero=None)
+        -> DynamicInflowStability (.result: MultibladeResult, labels "lag 1 regressive", ...)
+    multiblade_system(rotor, blade_system, channels, coupling), multiblade_stability(system)
 """
 
 from rotorelastic.stability.analysis import (
@@ -25,6 +29,14 @@ from rotorelastic.stability.analysis import (
 )
 from rotorelastic.stability.contributions import DampingContributions, damping_contributions
 from rotorelastic.stability.linearize import PeriodicLinearSystem, select_modes
+from rotorelastic.stability.multiblade import (
+    DynamicInflowStability,
+    MultibladeResult,
+    MultibladeSystem,
+    dynamic_inflow_stability,
+    multiblade_stability,
+    multiblade_system,
+)
 from rotorelastic.stability.sensitivity import (
     Sensitivity,
     point_sensitivity,
@@ -35,6 +47,9 @@ from rotorelastic.stability.trimmed import TrimmedStability, trimmed_stability
 
 __all__ = [
     "DampingContributions",
+    "DynamicInflowStability",
+    "MultibladeResult",
+    "MultibladeSystem",
     "PeriodicLinearSystem",
     "Sensitivity",
     "StabilityMethod",
@@ -42,7 +57,10 @@ __all__ = [
     "TrimmedStability",
     "constant_coefficient_stability",
     "damping_contributions",
+    "dynamic_inflow_stability",
     "floquet_stability",
+    "multiblade_stability",
+    "multiblade_system",
     "point_sensitivity",
     "retrimmed_sensitivity",
     "select_modes",
