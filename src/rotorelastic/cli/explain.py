@@ -31,6 +31,7 @@ from rotorelastic.cli._options import (
     MethodChoice,
     ShearChoice,
     output_path,
+    stderr_console,
     write_atomically,
 )
 from rotorelastic.errors import InputError, SolutionError
@@ -163,6 +164,11 @@ def explain(
         if cfg.flight is None:
             raise InputError("--ct-sigma", "(missing)", "give --ct-sigma or flight.ct_sigma")
         ct_sigma = cfg.flight.ct_sigma
+    if cfg.flight is not None and cfg.flight.dynamic_inflow != "none":
+        stderr_console().print(
+            f"note: flight.dynamic_inflow = {cfg.flight.dynamic_inflow} is not in explain: "
+            "its contributions and sensitivities are those of the single blade with the "
+            "trim's steady inflow")
     rotor = stability_rotor(cfg, ShearModel(shear) if shear is not None else None)
     params = choose_parameters(standard_parameters(rotor), param)
     how = StabilityMethod(str(method))
