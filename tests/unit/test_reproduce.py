@@ -33,6 +33,20 @@ def test_quick_reproduce_writes_report_data_and_figures(tmp_path, capsys):
     # Symmetric B (negative pitch-lag) more stable than Baseline at every mu (paper, Fig. 5)
     lag = stab["lag_damping_per_rev"]
     assert (lag.sel(layup="symmetric_b") > lag.sel(layup="baseline")).all()
+    # Figs. 13-14, quick: full-scale negative pitch-lag, the two quasi-steady series
+    section = report.split("## Unsteady aerodynamics on the full-scale rotor")[1]
+    assert "fullscale_rotor" in section and "propulsive" in section
+    assert "not run in quick mode" in section and "Paper: Fig. 13" in section
+    png = (out / "figures" / "fig13_fullscale_negative_pitch_lag.png").read_bytes()
+    assert png[:4] == b"\x89PNG" and len(png) > 20_000
+    qs = xr.open_dataset(out / "stability_quick_fig13_qs.nc", engine="h5netcdf")
+    pp = xr.open_dataset(out / "stability_quick_fig13_qs_pitt_peters.nc", engine="h5netcdf")
+    assert (qs["status"] == "ok").all() and (pp["status"] == "ok").all()
+    assert qs["lag_damping_per_rev"].shape == (1, 1, 3)
+    a, b = (d["lag_damping_per_rev"].sel(mu=0.0).item() for d in (qs, pp))
+    assert f"| 0 | {a:.4f} | {b:.4f} |" in section
+    assert b < a  # hover: Pitt-Peters takes damping off the regressive lag form
+    assert summary["timings"]["full-scale sweeps (Figs. 13-14)"] > 0
 
 
 def test_a_reading_of_the_paper_reaches_every_part(tmp_path, capsys):

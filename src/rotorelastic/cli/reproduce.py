@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import time
 from pathlib import Path
@@ -39,46 +40,51 @@ def _reading(settings: list[str] | None) -> dict:
     return reading
 
 
-def _run_stability(out: Path, full: bool, workers: int, reading: dict,
-                   retry_failed: bool = False) -> dict:
-    """Run (or resume) the stability sweeps into ``out/sweeps/NAME`` and collect them."""
-    from rotorelastic.study.analyses import stability_point
-    from rotorelastic.study.reproduce import stability_grids
+def _run_sweeps(out: Path, grids: dict, workers: int, retry_failed: bool = False
+                ) -> tuple[dict, dict[str, float]]:
+    """Run (or resume) sweeps one after the other into ``out/sweeps/NAME`` and collect
+    them (each also saved as ``out/stability_NAME.nc``). ``grids``: name -> (point
+    analysis, Grid). Returns the collected Datasets and the seconds each sweep took (the
+    start of the Dask cluster counted in the first)."""
     from rotorelastic.study.sweep import Store, collect, run_sweep
 
-    grids = stability_grids(full, reading)
     stores = {name: Store(out / "sweeps" / name) for name in grids}
 
     def pending(n: str) -> bool:
-        records = [stores[n].load(i, p) for i, p in grids[n].points()]
+        records = [stores[n].load(i, p) for i, p in grids[n][1].points()]
         return any(r is None or (retry_failed and r.get("status") != "ok") for r in records)
 
     todo = [n for n in grids if pending(n)]
+    seconds = dict.fromkeys(grids, 0.0)
     from rich.progress import Progress
 
-    with Progress(console=stderr_console(), transient=True) as bar:
-        tasks = {n: bar.add_task(f"stability sweep {n}", total=None) for n in todo}
+    with Progress(console=stderr_console(), transient=True) as bar, \
+            contextlib.ExitStack() as stack:
+        tasks = {n: bar.add_task(f"sweep {n}", total=None) for n in todo}
 
         def progress_of(n: str):
             return lambda done, total: bar.update(tasks[n], completed=done, total=total)
 
+        client = None
+        start = time.perf_counter()
         if todo and workers > 0:
             from dask.distributed import Client, LocalCluster
 
-            with (LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None) as cluster, Client(cluster) as client):
-                for n in todo:
-                    run_sweep(stability_point, grids[n], stores[n], client=client,
-                              progress=progress_of(n), retry_failed=retry_failed)
-        else:
-            for n in todo:
-                run_sweep(stability_point, grids[n], stores[n], progress=progress_of(n),
-                          retry_failed=retry_failed)
+            cluster = stack.enter_context(LocalCluster(
+                n_workers=workers, threads_per_worker=1, processes=True,
+                dashboard_address=None))
+            client = stack.enter_context(Client(cluster))
+        for n in todo:
+            analysis, grid = grids[n]
+            run_sweep(analysis, grid, stores[n], client=client, progress=progress_of(n),
+                      retry_failed=retry_failed)
+            seconds[n] = time.perf_counter() - start
+            start = time.perf_counter()
     data = {}
-    for n, g in grids.items():
+    for n, (_, g) in grids.items():
         data[n] = collect(g, stores[n])
         data[n].to_netcdf(out / f"stability_{n}.nc", engine="h5netcdf")
-    return data
+    return data, seconds
 
 
 @app.command()
@@ -97,8 +103,16 @@ def reproduce(
     """Tables 1-3 and the figures of the seed paper's study, with a Markdown report."""
     from rotorelastic.plots import save_figure
     from rotorelastic.plots.report import report_figure
+    from rotorelastic.study.analyses import stability_point
     from rotorelastic.study.report import study_report
-    from rotorelastic.study.reproduce import fan_dataset, frequency_table, section_table
+    from rotorelastic.study.reproduce import (
+        aero_grids,
+        aero_point,
+        fan_dataset,
+        frequency_table,
+        section_table,
+        stability_grids,
+    )
 
     output_path("--out", out, directory=True)
     reading = _reading(settings)
@@ -123,12 +137,17 @@ def reproduce(
     fan_ds.to_netcdf(out / "fan.nc", engine="h5netcdf")
     timings["fan plot"] = time.perf_counter() - t
 
-    t = time.perf_counter()
-    stab = _run_stability(out, full, workers, reading, retry_failed)
-    timings["stability sweeps"] = time.perf_counter() - t
+    stability = stability_grids(full, reading)
+    unsteady = aero_grids(full, reading)
+    data, seconds = _run_sweeps(
+        out, {**{n: (stability_point, g) for n, g in stability.items()},
+              **{n: (aero_point, g) for n, g in unsteady.items()}}, workers, retry_failed)
+    timings["stability sweeps"] = sum(seconds[n] for n in stability)
+    timings["full-scale sweeps (Figs. 13-14)"] = sum(seconds[n] for n in unsteady)
 
     t = time.perf_counter()
-    report = study_report(sections, freqs, fan, stab, timings, reading)
+    report = study_report(sections, freqs, fan, {n: data[n] for n in stability}, timings,
+                          reading, {n: data[n] for n in unsteady})
     for name, spec in report.figures.items():
         save_figure(report_figure(spec), figures / name)
     timings["report and figures"] = time.perf_counter() - t

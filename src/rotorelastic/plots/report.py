@@ -14,6 +14,8 @@ def report_figure(spec: FigureSpec) -> Figure:
     """The Figure a report entry describes."""
     if spec.kind is FigureKind.DAMPING:
         return damping_plot(spec.data, title=spec.title)
+    if spec.kind is FigureKind.THRUST_DAMPING:
+        return damping_plot(spec.data, xlabel="thrust ratio C_T/sigma", title=spec.title)
     if spec.kind is FigureKind.ERROR_BARS:
         return error_bars(spec.data, title=spec.title)
     if spec.kind is FigureKind.SHEAR_FACTORS:

@@ -9,16 +9,30 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
 import xarray as xr
 
 from rotorelastic.config import from_unit, load_case_data, to_unit
-from rotorelastic.study.reproduce import fig12_errors, stability_findings
+from rotorelastic.study.reproduce import (
+    AERO_SERIES,
+    FIG13_PAPER,
+    FIG14_MU,
+    FIG14_PAPER,
+    FULLSCALE_LAYUPS,
+    AeroSeries,
+    aero_findings,
+    fig12_errors,
+    fig14_dataset,
+    series_sweep,
+    stability_findings,
+)
 
 
 class FigureKind(enum.Enum):
     """The figures of the report."""
 
     DAMPING = "damping"  # lines of lag damping against mu: {name: (mu, damping)}
+    THRUST_DAMPING = "thrust_damping"  # against C_T/sigma: {name: (ct_sigma, damping)}
     ERROR_BARS = "error_bars"  # grouped bars: {series: {layup: percent}}
     SHEAR_FACTORS = "shear_factors"  # {layup: (k_h, k_v)}
     FAN = "fan"  # a modes.FanPlot
@@ -162,6 +176,112 @@ def _stability_report(data: Mapping[str, xr.Dataset], figures: dict[str, FigureS
 
 
 
+def _aero_report(data: Mapping[str, xr.Dataset], figures: dict[str, FigureSpec]) -> list[str]:
+    """Markdown blocks of Figs. 13-14 (the :func:`study.reproduce.aero_grids` sweeps by
+    name); the figures they show are added to ``figures``."""
+    yes: dict[object, str] = {True: "yes", False: "no", None: "-"}
+    sweeps = {s: ds for s in AERO_SERIES if (ds := series_sweep(data, s)) is not None}
+    run = list(sweeps)
+    blocks = [
+        "## Unsteady aerodynamics on the full-scale rotor (Figs. 13-14)",
+        "Each point: the full-scale BO-105-like rotor (preset `fullscale_rotor`: R = 193.7 in, "
+        "Lock number 7, solidity 0.089, hover tip Mach number 0.7) with the Table 1 "
+        "helicopter, trimmed propulsively (the seed's coupled vehicle trim; hover: thrust "
+        "trim at zero tilt), then Floquet about the trimmed response, 8 modes, kim shear, "
+        "one cold-started point of `study.advance.advance_ratio_sweep` per condition, run "
+        "by the sweep engine (`study.reproduce.aero_point`). The seed states no thrust for "
+        "Fig. 13: C_T/sigma = 0.08 (Table 1) and 0.10 (where its Fig. 14 turns unstable). "
+        "docs/findings.md finding 9 took the wind-tunnel trim at the drag-balance tilt; "
+        "these are the propulsive trim. Lag damping per rev, positive = stable.",
+        markdown_table(["series", "method", "points ok"], [
+            [s.label, s.method,
+             _ok_count(data, s) if s in run else "not run in quick mode"]
+            for s in AERO_SERIES]),
+    ]
+    if len(run) < len(AERO_SERIES):
+        blocks.append("Quick mode: the negative pitch-lag layup at mu = 0, 0.2, 0.35 with the "
+                      "quasi-steady series only; the unsteady series (20-60 s a point, its "
+                      "trim carrying the LB loads) and the Baseline layup are in `--full`.")
+    layups = [str(x) for x in FULLSCALE_LAYUPS
+              if any(x in ds.layup.values for ds in sweeps.values())]
+    for layup in layups:
+        lines = {}
+        for s in run:
+            ds = sweeps[s]
+            if layup not in ds.layup.values:
+                continue
+            for c in ds.ct_sigma.values:
+                lag = ds["lag_damping_per_rev"].sel(layup=layup, ct_sigma=c)
+                lines[f"{s.label}, C_T/sigma {float(c):g}"] = (ds.mu.values, lag.values)
+        name = f"fig13_{layup}.png"
+        figures[name] = FigureSpec(FigureKind.DAMPING,
+                                   f"Fig. 13: {layup.replace('_', ' ')}", lines)
+        blocks.append(f"![Fig. 13, {layup}](figures/{name})")
+        blocks.append(f"*{layup}: the three series at each C_T/sigma. Paper: {FIG13_PAPER}*")
+        mus = sorted({float(m) for x in lines.values() for m in x[0]})
+        rows = [[f"{m:g}", *[_cell(x, m) for x in lines.values()]] for m in mus]
+        blocks.append(markdown_table(["mu", *lines], rows))
+    f14 = fig14_dataset(data)
+    if f14.ct_sigma.size < 2:
+        blocks.append(f"Fig. 14 (C_T/sigma = 0.06 ... 0.10 at mu = {FIG14_MU:g}): `--full`.")
+    else:
+        lag = f14["lag_damping_per_rev"]
+        lines14 = {s.label: (f14.ct_sigma.values, lag.sel(series=s.name).values) for s in run}
+        figures["fig14_thrust.png"] = FigureSpec(
+            FigureKind.THRUST_DAMPING,
+            f"Fig. 14: {FULLSCALE_LAYUPS[1].replace('_', ' ')}, mu = {FIG14_MU:g}", lines14)
+        blocks.append("![Fig. 14](figures/fig14_thrust.png)")
+        blocks.append(f"*{FULLSCALE_LAYUPS[1]} at mu = {FIG14_MU:g}. Paper: {FIG14_PAPER}*")
+        blocks.append(markdown_table(
+            ["C_T/sigma", *lines14],
+            [[f"{float(c):g}", *[_status_cell(f14, s.name, c) for s in run]]
+             for c in f14.ct_sigma.values]))
+    failed = _failures(data)
+    if failed:
+        blocks.append("Failed points (recorded in the stores, blank above; `--retry-failed` "
+                      "computes them again):")
+        blocks.append(markdown_table(["sweep", "point", "error"], failed))
+    blocks.append("### The paper's statements beside ours")
+    blocks.append(markdown_table(["the paper states", "we compute", "agree?"],
+                                 [[str(f["paper"]), str(f["ours"]), yes[f["agree"]]]
+                                  for f in aero_findings(data)]))
+    return blocks
+
+
+def _cell(line: tuple[Any, Any], mu: float) -> str:
+    x, y = (np.asarray(v, float) for v in line)
+    at = np.flatnonzero(np.isclose(x, mu))
+    if not at.size:
+        return ""
+    v = y[at[0]]
+    return f"{v:.4f}" if np.isfinite(v) else "failed"
+
+
+def _status_cell(ds: xr.Dataset, series: str, ct_sigma: Any) -> str:
+    v = float(ds["lag_damping_per_rev"].sel(series=series, ct_sigma=ct_sigma))
+    return f"{v:.4f}" if np.isfinite(v) else str(
+        ds["status"].sel(series=series, ct_sigma=ct_sigma).values)
+
+
+def _ok_count(data: Mapping[str, xr.Dataset], series: AeroSeries) -> str:
+    parts = [d for f in (13, 14) if (d := series_sweep(data, series, f)) is not None]
+    ok = sum(int((d["status"] == "ok").sum()) for d in parts)
+    return f"{ok} of {sum(int(d['status'].size) for d in parts)}"
+
+
+def _failures(data: Mapping[str, xr.Dataset]) -> list[list[str]]:
+    rows = []
+    for name, ds in data.items():
+        stacked = ds[["status", "error"]].stack(point=list(ds["status"].dims))
+        for i in range(stacked.sizes["point"]):
+            one = stacked.isel(point=i)
+            if str(one["status"].values) != "ok":
+                at = ", ".join(f"{k} = {one[k].values}" for k in ds["status"].dims)
+                error = str(one["error"].values).strip().splitlines()
+                rows.append([name, at, error[0] if error else str(one["status"].values)])
+    return rows
+
+
 def _coupling(ds, layup, name: str, diagonal: str) -> str:
     """A coupling term, shown as 0 when it is round-off against sqrt(GJ x diagonal)."""
     value = float(ds[name].sel(layup=layup))
@@ -177,9 +297,11 @@ def study_report(
     stab: Mapping[str, xr.Dataset],
     timings: Mapping[str, float],
     reading: Mapping[str, Any] | None = None,
+    aero: Mapping[str, xr.Dataset] | None = None,
 ) -> StudyReport:
     """The report from ``section_table``, ``frequency_table``, ``fan_dataset``'s FanPlot,
-    the collected stability sweeps and the run times (s)."""
+    the collected stability sweeps, the run times (s) and, where given, the collected
+    sweeps of ``study.reproduce.aero_grids`` by name (Figs. 13-14)."""
     reading = dict(reading or {})
     figures: dict[str, FigureSpec] = {}
     factors = {k: (float(sections["k_h"].sel(layup=k)), float(sections["k_v"].sel(layup=k)))
@@ -188,6 +310,7 @@ def study_report(
         FigureKind.SHEAR_FACTORS, "Shear correction factors of the box section", factors)
     figures["fan_plot.png"] = FigureSpec(FigureKind.FAN, "Fan plot of the rotating blade", fan)
     stability_blocks = _stability_report(stab, figures)
+    aero_blocks = _aero_report(aero, figures) if aero else []
     rows3 = []
     for layup in freqs.layup.values:
         cells = [str(layup)]
@@ -258,6 +381,7 @@ def study_report(
             "## Fan plot (Baseline)",
             "![Fan plot](figures/fan_plot.png)",
             *stability_blocks,
+            *aero_blocks,
             "## Run times (s)",
             markdown_table(["part", "seconds"], [[k, f"{v:.2f}"] for k, v in timings.items()]),
         ]
