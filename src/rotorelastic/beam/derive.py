@@ -84,6 +84,10 @@ STIFFNESS_ENTRIES: tuple[tuple[int, int], ...] = tuple(
 )
 """Upper-triangle (i, j) pairs of the 6x6 section stiffness, in parameter order."""
 
+AXIAL_FIELDS: tuple[str, ...] = ("u", "u_x")
+"""The field quantities of the axial displacement, the only ones the axial DOF enter: the
+residual rows of those DOF need the density's components of these alone."""
+
 MASS_ENTRIES: tuple[str, ...] = ("m", "yc", "zc", "i_flap", "i_lag", "i_yz")
 """Mass parameters in order: m, mass centre (y, z), int rho z^2, int rho y^2, int rho yz."""
 
@@ -196,8 +200,10 @@ def euler_lagrange(d):  # pragma: no cover - exercised through generate()
     return E, jac
 
 
-def _function_source(name, doc, d, exprs_by_slot, with_rates, printer, residual_only=False):
-    """Source lines of one generated function (common subexpressions eliminated)."""
+def _function_source(name, doc, d, exprs_by_slot, with_rates, printer, residual_only=False,
+                     width=None):
+    """Source lines of one generated function (common subexpressions eliminated); ``width``
+    is the length of the returned e (all the fields by default)."""
     import sympy as sp
 
     n = len(FIELDS)
@@ -232,7 +238,7 @@ def _function_source(name, doc, d, exprs_by_slot, with_rates, printer, residual_
         lines.append(f"    {sym} = geometry[..., {i}]")
     for sym, e in replacements:
         lines.append(f"    {sym} = {pr(e)}")
-    lines.append(f"    e = np.zeros(shape + ({n},))")
+    lines.append(f"    e = np.zeros(shape + ({n if width is None else width},))")
     if not residual_only:
         lines += [
             f"    j_f = np.zeros(shape + ({n}, {n}))",
@@ -340,6 +346,19 @@ def generate() -> str:  # pragma: no cover - run by the regeneration test
     residual = [(slot, e) for slot, e in exprs if slot[0] == "e"]
     lines += _function_source("residual_density", doc_residual, d, residual, True, printer,
                               residual_only=True)
+    doc_axial = [
+        '    """The components of e conjugate to ``AXIAL_FIELDS`` (u, u\'), e[..., :2] of',
+        "    ``residual_density``: all the residual rows of the axial DOF need (their",
+        "    condensed equilibrium).",
+        "",
+        "    Parameters as in ``density``; returns e : ndarray (..., 2).",
+        '    """',
+    ]
+    axial_slots = [FIELDS.index(name) for name in AXIAL_FIELDS]
+    assert axial_slots == list(range(len(AXIAL_FIELDS)))  # e[..., k] is slot k
+    axial = [(slot, e) for slot, e in residual if slot[1][0] in axial_slots]
+    lines += _function_source("axial_residual_density", doc_axial, d, axial, True, printer,
+                              residual_only=True, width=len(AXIAL_FIELDS))
     return "\n".join(lines) + "\n"
 
 

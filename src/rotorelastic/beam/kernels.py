@@ -30,6 +30,8 @@ _KERNELS = (
      "e, j_f, j_fd, j_fdd, strain, kinetic"),
     ("density_at_rest", "density_at_rest_points", "f, k, mass, geometry",
      "e, j_f, j_fd, j_fdd, strain, kinetic"),
+    ("axial_residual_density", "axial_residual_density_points",
+     "f, fd, fdd, k, mass, geometry", "e"),
 )
 
 
@@ -118,10 +120,10 @@ def _flat(shape: tuple[int, ...], a: NDArray) -> NDArray:
     return np.ascontiguousarray(a.reshape(-1, a.shape[-1]))
 
 
-def _outputs(shape: tuple[int, ...], jacobians: bool):
+def _outputs(shape: tuple[int, ...], jacobians: bool, width: int):
     n = _generated.N_FIELDS
     count = int(np.prod(shape, dtype=np.int64))
-    e = np.zeros((count, n))
+    e = np.zeros((count, width))
     if not jacobians:
         return (e,)
     return (e, np.zeros((count, n, n)), np.zeros((count, n, n)), np.zeros((count, n, n)),
@@ -132,20 +134,22 @@ def _shaped(shape: tuple[int, ...], outs):
     n = _generated.N_FIELDS
     e, *rest = outs
     if not rest:
-        return e.reshape((*shape, n))
+        return e.reshape((*shape, e.shape[-1]))
     jf, jfd, jfdd, strain, kinetic = rest
     return (e.reshape((*shape, n)), jf.reshape((*shape, n, n)), jfd.reshape((*shape, n, n)),
             jfdd.reshape((*shape, n, n)), strain.reshape(shape), kinetic.reshape(shape))
 
 
-def _run(kernel_name: str, fallback, jacobians: bool, *inputs: NDArray):
+def _run(kernel_name: str, fallback, jacobians: bool, *inputs: NDArray,
+         width: int = _generated.N_FIELDS):
     """``fallback(*inputs)`` through the compiled kernel ``kernel_name`` where it is
-    available (inputs broadcast against each other, the last axis their entries)."""
+    available (inputs broadcast against each other, the last axis their entries; e has
+    ``width`` entries)."""
     shape = np.broadcast_shapes(*(a.shape[:-1] for a in inputs))
     kernel = compiled(kernel_name, _count(shape))
     if kernel is None:
         return fallback(*inputs)
-    outs = _outputs(shape, jacobians)
+    outs = _outputs(shape, jacobians, width)
     kernel(*(_flat(shape, a) for a in inputs), *outs)
     return _shaped(shape, outs)
 
@@ -167,3 +171,11 @@ def residual_density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: ND
     """``_generated.residual_density`` through the compiled kernel where it is available."""
     return _run("residual_density_points", _generated.residual_density, False, f, fd, fdd, k,
                 mass, geometry)
+
+
+def axial_residual_density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: NDArray,
+                           geometry: NDArray) -> NDArray:
+    """``_generated.axial_residual_density`` (e[..., :2], the u and u' components) through
+    the compiled kernel where it is available."""
+    return _run("axial_residual_density_points", _generated.axial_residual_density, False, f,
+                fd, fdd, k, mass, geometry, width=2)

@@ -26,9 +26,10 @@ from functools import cached_property
 import numpy as np
 import scipy.sparse as sps
 from numpy.typing import NDArray
+from scipy.linalg import lu_solve
 
 from rotorelastic.beam import kernels
-from rotorelastic.beam.derive import FIELDS, STIFFNESS_ENTRIES
+from rotorelastic.beam.derive import AXIAL_FIELDS, FIELDS, STIFFNESS_ENTRIES
 from rotorelastic.beam.shape import (
     ELEMENT_DOFS,
     INTERNAL_DOFS,
@@ -45,7 +46,7 @@ from rotorelastic.beam.spanwise import (
     StructuralDamping,
     mesh_nodes,
 )
-from rotorelastic.errors import InputError
+from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.section.properties import SectionProperties, ShearModel
 
 SectionSpec = (
@@ -402,6 +403,39 @@ class BladeModel:
         return np.ascontiguousarray(per_dof.reshape(self.n_dof, -1))
 
     @cached_property
+    def axial_dofs(self) -> NDArray[np.intp]:
+        """Indices of the free DOF of the axial displacement u, in DOF order."""
+        return np.nonzero(np.array([name == "u" for name in self.dof_fields], bool))[0]
+
+    @cached_property
+    def _axial_field_map(self) -> NDArray:
+        """The ``AXIAL_FIELDS`` (u, u') at the Gauss points, then at the concentrated
+        masses, from the axial DOF: (n_axial, (n_elements n_gauss + n_points) * 2). The
+        axial DOF enter no other field, and no other DOF enters these (checked here), so
+        the axial rows of the residual need the density's u and u' components alone."""
+        ne, ng, nf, _ = self.shape.shape
+        eye = np.eye(self.n_dof)
+        per_dof = self._field_map.reshape(self.n_dof, ne * ng, nf)
+        if self.n_points:
+            per_dof = np.concatenate([per_dof, self.point_fields(eye)], axis=1)
+        ax = self.axial_dofs
+        other = np.setdiff1d(np.arange(self.n_dof), ax)
+        k = [FIELDS.index(name) for name in AXIAL_FIELDS]
+        rest = [i for i in range(nf) if i not in k]
+        assert k == list(range(len(AXIAL_FIELDS)))
+        assert not np.any(per_dof[np.ix_(ax, np.arange(per_dof.shape[1]), rest)])
+        assert not np.any(per_dof[np.ix_(other, np.arange(per_dof.shape[1]), k)])
+        return np.ascontiguousarray(per_dof[ax][:, :, k].reshape(len(ax), -1))
+
+    @cached_property
+    def _axial_integration(self) -> NDArray:
+        """(w S)^T on the axial rows: ((n_elements n_gauss + n_points) * 2, n_axial), the
+        Gauss weights (1 at the concentrated masses) times ``_axial_field_map``."""
+        w = np.concatenate([self.weights.ravel(), np.ones(self.n_points)])
+        w2 = np.repeat(w, len(AXIAL_FIELDS))
+        return np.ascontiguousarray((self._axial_field_map * w2[None, :]).T)
+
+    @cached_property
     def _weighted_shape_t(self) -> NDArray:
         """(w S)^T stacked over the Gauss points: (n_elements, 23, n_gauss * 14)."""
         ne, ng, nf, nd = self.shape.shape
@@ -697,6 +731,58 @@ class BeamSystem:
     root_reaction: NDArray[np.float64] | None = None
 
 
+@dataclass(frozen=True)
+class _PointInputs:
+    """Fields, section constants and geometry at the Gauss points, then the concentrated
+    masses (extra points of weight 1 with no stiffness), for a batch of states."""
+
+    f: NDArray
+    fd: NDArray
+    fdd: NDArray
+    stiffness: NDArray
+    mass: NDArray
+    geometry: NDArray
+
+
+def _point_inputs(model: BladeModel, q: NDArray, qd: NDArray | None, qdd: NDArray | None,
+                  rotor_speed, pitch) -> tuple[tuple[int, ...], _PointInputs]:
+    """The batch shape and the inputs of the density kernels at every point; rates that are
+    None are zero."""
+    q = np.asarray(q, dtype=float)
+    omega = model.rotor_speed_ratio(rotor_speed)
+    shapes = [q.shape[:-1], np.shape(omega), () if pitch is None else np.shape(pitch)]
+    shapes += [np.shape(x)[:-1] for x in (qd, qdd) if x is not None]
+    batch = np.broadcast_shapes(*shapes)
+    ne, ng = model.weights.shape
+    nf = len(FIELDS)
+    npt = model.n_points
+
+    def geometry_of(base: NDArray) -> NDArray:
+        g = np.broadcast_to(base, batch + base.shape).copy()
+        g[..., 2] = np.broadcast_to(omega, batch)[..., None]
+        if pitch is not None:
+            g[..., 1] += np.broadcast_to(pitch, batch)[..., None]
+        return g
+
+    def fields_of(x: NDArray | None) -> NDArray:
+        if x is None:
+            return np.zeros((*batch, ne * ng + npt, nf))
+        xb = np.broadcast_to(np.asarray(x, dtype=float), (*batch, model.n_dof))
+        out = model.fields(xb).reshape((*batch, ne * ng, nf))
+        if npt:
+            out = np.concatenate([out, model.point_fields(xb)], axis=-2)
+        return out
+
+    geometry = geometry_of(model.geometry)
+    stiffness, mass = model.stiffness, model.mass
+    if npt:
+        geometry = np.concatenate([geometry, geometry_of(model.point_geometry)], axis=-2)
+        stiffness = np.concatenate([stiffness, np.zeros((npt, stiffness.shape[1]))])
+        mass = np.concatenate([mass, model.point_mass])
+    return batch, _PointInputs(fields_of(q), fields_of(qd), fields_of(qdd), stiffness, mass,
+                               geometry)
+
+
 def assemble(
     model: BladeModel,
     q: NDArray,
@@ -744,45 +830,16 @@ def assemble(
     BeamSystem
     """
     at_rest = qd is None and qdd is None
+    batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
     q = np.asarray(q, dtype=float)
     qd = np.zeros_like(q) if qd is None else np.asarray(qd, dtype=float)
-    qdd = np.zeros_like(q) if qdd is None else np.asarray(qdd, dtype=float)
-    omega = model.rotor_speed_ratio(rotor_speed)
-    batch = np.broadcast_shapes(
-        q.shape[:-1], qd.shape[:-1], qdd.shape[:-1], np.shape(omega),
-        () if pitch is None else np.shape(pitch),
-    )
     ne, ng = model.weights.shape
-    geometry = np.broadcast_to(model.geometry, batch + model.geometry.shape).copy()
-    geometry[..., 2] = np.broadcast_to(omega, batch)[..., None]
-    if pitch is not None:
-        geometry[..., 1] += np.broadcast_to(pitch, batch)[..., None]
     npt = model.n_points
     nf = len(FIELDS)
-    qb = np.broadcast_to(q, (*batch, model.n_dof))
-    f = model.fields(qb).reshape((*batch, ne * ng, nf))
-    stiffness, mass = model.stiffness, model.mass
-    if npt:
-        # concentrated masses are extra points of weight 1 with no stiffness
-        pgeom = np.broadcast_to(model.point_geometry, batch + model.point_geometry.shape).copy()
-        pgeom[..., 2] = np.broadcast_to(omega, batch)[..., None]
-        if pitch is not None:
-            pgeom[..., 1] += np.broadcast_to(pitch, batch)[..., None]
-        geometry = np.concatenate([geometry, pgeom], axis=-2)
-        f = np.concatenate([f, model.point_fields(qb)], axis=-2)
-        stiffness = np.concatenate([stiffness, np.zeros((npt, stiffness.shape[1]))])
-        mass = np.concatenate([mass, model.point_mass])
-
-    def rate_fields(x: NDArray) -> NDArray:
-        xb = np.broadcast_to(x, (*batch, model.n_dof))
-        out = model.fields(xb).reshape((*batch, ne * ng, nf))
-        if npt:
-            out = np.concatenate([out, model.point_fields(xb)], axis=-2)
-        return out
+    f, stiffness, mass, geometry = p.f, p.stiffness, p.mass, p.geometry
 
     if not tangents:
-        fd, fdd = rate_fields(qd), rate_fields(qdd)
-        e = kernels.residual_density(f, fd, fdd, stiffness, mass, geometry)
+        e = kernels.residual_density(f, p.fd, p.fdd, stiffness, mass, geometry)
         j_f = j_fd = j_fdd = None
         strain = kinetic = np.zeros(e.shape[:-1])
         rates = False
@@ -791,9 +848,8 @@ def assemble(
             f, stiffness, mass, geometry
         )
     else:
-        fd, fdd = rate_fields(qd), rate_fields(qdd)
         e, j_f, j_fd, j_fdd, strain, kinetic = kernels.density(
-            f, fd, fdd, stiffness, mass, geometry
+            f, p.fd, p.fdd, stiffness, mass, geometry
         )
     shp = (*batch, ne, ng)
     n_g = ne * ng
@@ -847,6 +903,85 @@ def assemble(
         kinetic_energy=np.sum(kinetic * w, axis=-1),
         root_reaction=root_reaction,
     )
+
+
+def _axial_rows(model: BladeModel, p: _PointInputs, q: NDArray, qd: NDArray | None) -> NDArray:
+    """The residual rows of the axial DOF at the point inputs ``p`` (fields of q)."""
+    e = kernels.axial_residual_density(p.f, p.fd, p.fdd, p.stiffness, p.mass, p.geometry)
+    res = e.reshape((*e.shape[:-2], -1)) @ model._axial_integration
+    ax = model.axial_dofs
+    if model.root_springs is not None:
+        res = res + q[..., ax] * model.root_springs[ax]
+    if model.damping_matrix is not None and qd is not None:
+        res = res + qd @ model.damping_matrix[ax].T
+    return res
+
+
+def axial_residual(
+    model: BladeModel,
+    q: NDArray,
+    qd: NDArray | None = None,
+    qdd: NDArray | None = None,
+    *,
+    rotor_speed: float | NDArray | None = None,
+    pitch: float | NDArray | None = None,
+) -> NDArray:
+    """The rows of the axial DOF (``BladeModel.axial_dofs``) of the residual of
+    :func:`assemble` without external loads, (..., n_axial).
+
+    Only the u and u' components of the Euler–Lagrange density are evaluated
+    (``derive.AXIAL_FIELDS``: the axial DOF enter no other field) and integrated on the
+    axial rows alone; equal to ``assemble(...).residual[..., axial_dofs]`` to round-off.
+    Arguments as in :func:`assemble`.
+    """
+    _, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
+    return _axial_rows(model, p, np.asarray(q, dtype=float), qd)
+
+
+def axial_equilibrium(
+    model: BladeModel,
+    q: NDArray,
+    qd: NDArray | None = None,
+    qdd: NDArray | None = None,
+    *,
+    factor: tuple,
+    rotor_speed: float | NDArray | None = None,
+    pitch: float | NDArray | None = None,
+    tol: float = 1e-12,
+    max_iterations: int = 25,
+) -> NDArray:
+    """q (..., n_dof) with its axial DOF made to solve their equilibrium, the axial rows
+    of the residual (:func:`axial_residual`) zero, the other DOF and the rates held.
+
+    Chord iteration from the axial DOF of ``q`` with ``factor``, the LU factors
+    (``scipy.linalg.lu_factor``) of an axial tangent K_aa, e.g. the one at the steady state:
+    the axial rows are linear in the axial DOF (the extension enters the strain energy
+    linearly through u', the kinetic energy through the position x + u), so with the exact
+    K_aa one step solves them and a second confirms it. Converged when the largest
+    correction is below ``tol`` max(1, |u|_max) of the start. Only the u and u' fields
+    change between iterations; the others are formed once.
+
+    Raises
+    ------
+    SolutionError
+        Not converged in ``max_iterations``.
+    """
+    batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
+    q = np.array(np.broadcast_to(np.asarray(q, dtype=float), (*batch, model.n_dof)))
+    ax = model.axial_dofs
+    n_ax = len(ax)
+    amap = model._axial_field_map
+    f_shape = (*batch, p.f.shape[-2], len(AXIAL_FIELDS))
+    scale = max(1.0, float(np.abs(q[..., ax]).max())) if q.size else 1.0
+    for it in range(max_iterations):
+        if it:
+            p.f[..., : len(AXIAL_FIELDS)] = (q[..., ax] @ amap).reshape(f_shape)
+        res = _axial_rows(model, p, q, qd)
+        du = lu_solve(factor, -res.reshape(-1, n_ax).T).T.reshape(res.shape)
+        q[..., ax] += du
+        if not du.size or np.abs(du).max() <= tol * scale:
+            return q
+    raise SolutionError("axial equilibrium of the blade did not converge")
 
 
 def generalized_load(model: BladeModel, field_loads: NDArray) -> NDArray:

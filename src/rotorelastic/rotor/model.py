@@ -44,7 +44,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import lu_factor, lu_solve
+from scipy.linalg import lu_factor
 
 from rotorelastic.aero import (
     QuasiSteady,
@@ -59,7 +59,7 @@ from rotorelastic.aero import (
 )
 from rotorelastic.beam import Blade, BladeModel, assemble, discretize
 from rotorelastic.beam.derive import FIELDS
-from rotorelastic.beam.model import formed
+from rotorelastic.beam.model import axial_equilibrium, formed
 from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.frames import rotating_to_hub, undeformed_to_rotating
 from rotorelastic.inflow.drees import InducedInflow
@@ -528,20 +528,15 @@ def _solve_axial(
     tol: float = 1e-12,
     max_iter: int = 25,
 ) -> NDArray:
-    """Axial DOF of q (in place) that make the axial residual vanish.
+    """q with its axial DOF making the axial residual vanish (the axial inertia
+    neglected: the accelerations do not enter).
 
-    Chord iteration with the axial tangent at q0 (the residual is nearly linear in the
-    axial DOF, and their stiffness EA dominates the centrifugal and geometric terms).
+    Chord iteration with the axial tangent at q0 (``beam.model.axial_equilibrium``: the
+    axial rows are linear in the axial DOF, so it is exact in one step and confirmed in a
+    second), on the u and u' components of the density alone.
     """
-    ax = rotor.axial
-    scale = max(1.0, float(np.abs(q[:, ax]).max()))
-    for _ in range(max_iter):
-        res = assemble(rotor.beam, q, qd, np.zeros_like(q), pitch=pitch, tangents=False).residual
-        du = lu_solve(rotor.axial_lu, -res[:, ax].T).T
-        q[:, ax] += du
-        if np.abs(du).max() <= tol * scale:
-            return q
-    raise SolutionError("axial equilibrium of the blade did not converge")
+    return axial_equilibrium(rotor.beam, q, qd, factor=rotor.axial_lu, pitch=pitch, tol=tol,
+                             max_iterations=max_iter)
 
 
 def expand(

@@ -1,0 +1,97 @@
+"""The shortcuts of the trim's hot path give what the full evaluations give, to round-off.
+
+* The axial rows of the residual from the u and u' components of the density alone
+  (``beam.model.axial_residual``) are the axial rows of the full residual
+  (``beam.assemble``), on the model rotor's blade and on one with concentrated masses,
+  stiffness-proportional damping and a hinged, sprung root; the compiled kernel equals
+  the generated NumPy function.
+* The condensed axial equilibrium (``beam.model.axial_equilibrium``, a chord iteration
+  that forms only the u and u' fields again) is the chord iteration on the full residual,
+  and makes the axial rows vanish.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+from scipy.linalg import lu_factor, lu_solve
+
+from rotorelastic.beam import _generated, assemble, discretize, kernels
+from rotorelastic.beam.model import axial_equilibrium, axial_residual, formed
+from rotorelastic.beam.spanwise import ConcentratedMass, RootHinge, StructuralDamping
+from rotorelastic.config import build_blade, load_case_data
+
+MODEL_ROTOR = build_blade(load_case_data({"preset": "model_rotor"}))
+FITTED = dataclasses.replace(
+    MODEL_ROTOR,
+    point_masses=(ConcentratedMass(0.9 * MODEL_ROTOR.radius, 0.05, y=0.004, z=-0.002,
+                                   inertia_flap=1e-6, inertia_lag=2e-6),
+                  ConcentratedMass(MODEL_ROTOR.radius, 0.02)),
+    damping=StructuralDamping(stiffness_proportional=2e-4),
+    root=RootHinge(flap=True, lag=True, flap_spring=30.0, lag_spring=60.0, lag_damper=0.5),
+)
+
+
+def _states(model, nq, seed):
+    rng = np.random.default_rng(seed)
+    q, qd, qdd = (1e-2 * rng.normal(size=(nq, model.n_dof)) for _ in range(3))
+    return q, qd, qdd, 0.1 * rng.normal(size=nq)
+
+
+def _axial_tangent(model):
+    k = formed(assemble(model, np.zeros(model.n_dof), rates=False).stiffness)
+    ax = model.axial_dofs
+    return lu_factor(k[np.ix_(ax, ax)])
+
+
+@pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
+@pytest.mark.parametrize("nq", [3, 40])  # the NumPy path, and the compiled kernel
+def test_axial_rows_equal_those_of_the_full_residual(blade, nq):
+    model = discretize(blade)
+    if blade is FITTED:  # every term of the axial rows is there
+        assert model.n_points == 2
+        assert model.damping_matrix is not None and model.root_springs is not None
+    q, qd, qdd, pitch = _states(model, nq, 1)
+    ax = model.axial_dofs
+    full = assemble(model, q, qd, qdd, pitch=pitch, tangents=False).residual[:, ax]
+    ours = axial_residual(model, q, qd, qdd, pitch=pitch)
+    np.testing.assert_allclose(ours, full, rtol=0, atol=1e-13 * np.abs(full).max())
+    at_rest = assemble(model, q, rotor_speed=0.8 * blade.rotor_speed, rates=False).residual
+    np.testing.assert_allclose(axial_residual(model, q, rotor_speed=0.8 * blade.rotor_speed),
+                               at_rest[:, ax], rtol=0, atol=1e-13 * np.abs(at_rest).max())
+
+
+def test_compiled_axial_kernel_equals_numpy():
+    rng = np.random.default_rng(2)
+    args = [rng.normal(size=(1300, n)) for n in (14, 14, 14, 21, 6, 5)]
+    assert kernels.compiled("axial_residual_density_points", 1300) is not None
+    a = kernels.axial_residual_density(*args)
+    b = _generated.axial_residual_density(*args)
+    full = _generated.residual_density(*args)[..., :2]
+    np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-13 * np.abs(b).max())
+    np.testing.assert_allclose(b, full, rtol=1e-13, atol=1e-13 * np.abs(b).max())
+
+
+@pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
+def test_axial_equilibrium_is_the_chord_iteration_on_the_full_residual(blade):
+    model = discretize(blade)
+    q, qd, _, pitch = _states(model, 36, 3)
+    factor = _axial_tangent(model)
+    ax = model.axial_dofs
+    ref = q.copy()
+    for _ in range(25):
+        res = assemble(model, ref, qd, np.zeros_like(ref), pitch=pitch, tangents=False).residual
+        du = lu_solve(factor, -res[:, ax].T).T
+        ref[:, ax] += du
+        if np.abs(du).max() <= 1e-12 * max(1.0, np.abs(q[:, ax]).max()):
+            break
+    ours = axial_equilibrium(model, q, qd, factor=factor, pitch=pitch)
+    np.testing.assert_array_equal(np.delete(ours, ax, axis=1), np.delete(q, ax, axis=1))
+    np.testing.assert_allclose(ours[:, ax], ref[:, ax], rtol=0,
+                               atol=1e-13 * np.abs(ref[:, ax]).max())
+    full = assemble(model, ours, qd, np.zeros_like(ours), pitch=pitch, tangents=False).residual
+    scale = np.abs(assemble(model, q, qd, np.zeros_like(q), pitch=pitch,
+                            tangents=False).residual[:, ax]).max()
+    assert np.abs(full[:, ax]).max() <= 1e-12 * scale
