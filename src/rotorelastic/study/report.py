@@ -278,7 +278,8 @@ def _failures(data: Mapping[str, xr.Dataset]) -> list[list[str]]:
             if str(one["status"].values) != "ok":
                 at = ", ".join(f"{k} = {one[k].values}" for k in ds["status"].dims)
                 error = str(one["error"].values).strip().splitlines()
-                rows.append([name, at, error[0] if error else str(one["status"].values)])
+                text = error[0] if error else str(one["status"].values)
+                rows.append([name, at, text if len(text) <= 120 else text[:119] + "…"])
     return rows
 
 
