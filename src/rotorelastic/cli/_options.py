@@ -88,6 +88,7 @@ class InflowChoice(enum.StrEnum):
     DREES = "drees"
     UNIFORM = "uniform"
     PITT_PETERS = "pitt-peters"
+    PETERS_HE = "peters-he"
 
 
 class DynamicInflowChoice(enum.StrEnum):

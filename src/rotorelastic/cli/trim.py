@@ -68,7 +68,8 @@ def trim_command(
     time_elements: Annotated[int, typer.Option(help="Time elements per revolution")] = 6,
     time_order: Annotated[int, typer.Option(help="Polynomial order of time elements")] = 4,
     inflow: Annotated[InflowChoice | None, typer.Option(
-        help="Steady inflow model (default: the case's flight.inflow, else drees)")] = None,
+        help="Steady inflow model (default: the case's flight.inflow, else drees; "
+        "peters-he with flight.inflow_harmonics)")] = None,
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
     plot: Annotated[Path | None, typer.Option(help="Tip deflections vs azimuth (PNG)")] = None,
     save: Annotated[Path | None, typer.Option(help="Save the results (netCDF)")] = None,
@@ -79,7 +80,8 @@ def trim_command(
     from rotorelastic.config.vehicle import build_vehicle
     from rotorelastic.inflow import SteadyInflow
     from rotorelastic.response.timefe import TimeMesh
-    from rotorelastic.trim import PropulsiveTrim, TrimSettings, WindTunnelTrim, trim, trim_dataset
+    from rotorelastic.trim import PropulsiveTrim, TrimSettings, WindTunnelTrim, trim_dataset
+    from rotorelastic.trim.finite_state import trim_with_inflow
     output_path("--plot", plot, PLOT_SUFFIXES)
     output_path("--save", save, (".nc",))
     if modes < 1:
@@ -95,8 +97,9 @@ def trim_command(
     target = (WindTunnelTrim(target_ct, math.radians(shaft_tilt)) if wind_tunnel
               else PropulsiveTrim(build_vehicle(cfg), target_ct))
     steady = steady_inflow(cfg) if inflow is None else SteadyInflow(str(inflow))
-    settings = TrimSettings(mesh=TimeMesh(time_elements, time_order), inflow=steady.model())
-    solution = trim(rotor, mu, target, settings)
+    settings = TrimSettings(mesh=TimeMesh(time_elements, time_order))
+    harmonics = cfg.flight.inflow_harmonics if cfg.flight is not None else 1
+    solution = trim_with_inflow(rotor, mu, target, steady, settings, harmonics)
     ds = trim_dataset(solution)
     if save is not None:
         write_atomically(save, ds.to_netcdf)

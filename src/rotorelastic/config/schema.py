@@ -307,17 +307,19 @@ class VehicleSpec(Strict):
 class FlightSpec(Strict):
     ct_sigma: float = Field(gt=0, lt=0.3)
     advance_ratio: float = Field(0.0, ge=0, le=1.0)
-    inflow: Literal["drees", "uniform", "pitt-peters"] = Field(
+    inflow: Literal["drees", "uniform", "pitt-peters", "peters-he"] = Field(
         "drees", description="Steady inflow of the trim and the periodic response: Glauert "
-        "momentum with Drees's gradients, uniform momentum, or steady Pitt-Peters from the "
-        "thrust and the aerodynamic hub moments (inflow.SteadyInflow)")
+        "momentum with Drees's gradients, uniform momentum, steady Pitt-Peters from the "
+        "thrust and the aerodynamic hub moments, or steady Peters-He from the trimmed lift "
+        "distribution (flight.inflow_harmonics; an iteration of trims, quasi-steady loads) "
+        "(inflow.SteadyInflow)")
     dynamic_inflow: Literal["none", "pitt-peters", "peters-he"] = Field(
         "none", description="Inflow of the stability equations: none, or the perturbation "
         "states of Pitt-Peters or Peters-He coupling the N blades in multiblade coordinates "
         "(inflow.PerturbationInflow; quasi-steady section loads)")
     inflow_harmonics: int = Field(
-        1, ge=0, le=16, description="Highest harmonic of the Peters-He states (1: 3 states, "
-        "2: 6, 3: 10, 4: 15)")
+        1, ge=0, le=16, description="Highest harmonic of the Peters-He states, steady and "
+        "dynamic (1: 3 states, 2: 6, 3: 10, 4: 15)")
 
 
 class Case(Strict):

@@ -187,9 +187,17 @@ class SteadyInflow(enum.Enum):
     DREES = "drees"
     UNIFORM = "uniform"
     PITT_PETERS = "pitt-peters"
+    PETERS_HE = "peters-he"
+    """The steady Peters–He states of the trimmed lift distribution: an iteration of
+    trims (``trim.finite_state``), not a distribution of the hub loads alone."""
 
     def model(self) -> Drees | UniformMomentum | PittPetersSteady:
-        """The inflow object of this choice."""
+        """The inflow object of this choice (not for Peters–He: see
+        ``trim.finite_state.trim_with_inflow``)."""
+        if self is SteadyInflow.PETERS_HE:
+            raise InputError("inflow", self.value,
+                             "drees, uniform or pitt-peters as a trim's inflow model; "
+                             "Peters–He iterates trims (trim.finite_state.trim_with_inflow)")
         if self is SteadyInflow.UNIFORM:
             return UniformMomentum()
         if self is SteadyInflow.PITT_PETERS:

@@ -842,6 +842,107 @@ def peters_he_steady(
     return PetersHeInflow(states, lc @ (0.5 * tc / v[:nc]), ls @ (0.5 * ts / v[nc:]), flow)
 
 
+_GAUSS_R, _GAUSS_W = np.polynomial.legendre.leggauss(24)
+_DISK_R = 0.5 * (_GAUSS_R + 1.0)  # Gauss-Legendre on [0, 1], exact to degree 47
+_DISK_W = 0.5 * _GAUSS_W
+
+
+def _radial_moment(inflow: PetersHeInflow, harmonic: int, sine: bool, power: int) -> float:
+    """int_0^1 (the harmonic's coefficient of the inflow) r^power dr (exact for the
+    polynomial shapes)."""
+    pairs, values = ((inflow.states.sine, inflow.sine) if sine else
+                     (inflow.states.cosine, inflow.cosine))
+    total = 0.0
+    for (m, j), a in zip(pairs, values, strict=True):
+        if m == harmonic:
+            total += float(a) * float(np.sum(_DISK_W * peters_he_shape(m, j, _DISK_R)
+                                             * _DISK_R**power))
+    return total
+
+
+def disk_mean(inflow: PetersHeInflow) -> float:
+    """The disk-area mean of the induced inflow, (1/pi) int int lambda_i r dr dpsi (-)."""
+    return 2.0 * _radial_moment(inflow, 0, False, 1)
+
+
+@dataclass(frozen=True)
+class PetersHeDistribution:
+    """A steady Peters–He inflow as the rotor reads it (an ``InducedInflow``).
+
+    ``induced`` is the disk-area mean of the induced inflow; ``k_x`` and ``k_y`` are the
+    first-moment gradients lambda_1c / lambda_0 and lambda_1s / lambda_0, with
+    lambda_1c = (4/pi) int int lambda_i r cos psi r dr dpsi (Pitt–Peters's lambda_1c for its
+    linear distribution) and lambda_1s likewise.
+    """
+
+    inflow: PetersHeInflow
+    freestream: float
+
+    @property
+    def induced(self) -> float:
+        return disk_mean(self.inflow)
+
+    @property
+    def k_x(self) -> float:
+        return 4.0 * _radial_moment(self.inflow, 1, False, 2) / self.induced
+
+    @property
+    def k_y(self) -> float:
+        return 4.0 * _radial_moment(self.inflow, 1, True, 2) / self.induced
+
+    def induced_at(self, r: ArrayLike, psi: ArrayLike) -> NDArray[np.float64]:
+        """lambda_i(r, psi) (-); r by R, psi (rad)."""
+        return self.inflow.induced_at(r, psi)
+
+
+def peters_he_steady_state(
+    states: PetersHeStates,
+    cosine_loads: ArrayLike,
+    sine_loads: ArrayLike,
+    advance_ratio: float,
+    shaft_tilt: float = 0.0,
+    tol: float = 1e-13,
+    max_iterations: int = 100,
+) -> PetersHeInflow:
+    """Steady Peters–He inflow for loads tau with its own mass flow (nonlinear).
+
+    The mass flow (V_T of the mean state, V of the others, the wake skew) is that of the
+    total inflow lambda = mu tan(alpha_s) + lambda_0, lambda_0 the disk mean of the
+    result (:func:`disk_mean`), solved for by Brent's method around Glauert's value of
+    the thrust C_T = (2 / sqrt 3) tau_1^0.
+
+    Raises
+    ------
+    SolutionError
+        If the iteration does not settle (no steady state with the wake leaving downward).
+    """
+    tc = np.asarray(cosine_loads, dtype=float)
+    mu, freestream = _check_flight(advance_ratio, shaft_tilt)
+    ct = 2.0 / math.sqrt(3.0) * float(tc[0]) if states.cosine[0] == (0, 1) else 0.0
+    if not ct > 0.0:
+        raise InputError("cosine_loads[0]", float(tc[0]), "a positive thrust load tau_1^0")
+
+    def solve(lam0: float) -> PetersHeInflow:
+        flow = mass_flow(mu, max(freestream + lam0, 0.0), lam0)
+        return peters_he_steady(states, tc, sine_loads, flow)
+
+    def excess(lam0: float) -> float:
+        return disk_mean(solve(lam0)) - lam0
+
+    # lambda_0 = k / V_T(lambda_0): the excess falls from +inf at the smallest mass flow
+    # to below zero for lambda_0 >> sqrt(C_T / 2)
+    low = max(1e-9, 1e-6 * math.sqrt(0.5 * ct), -freestream + 1e-9)
+    high = math.sqrt(0.5 * ct) * 4.0 + abs(freestream)
+    try:
+        if excess(low) <= 0.0 or excess(high) >= 0.0:
+            raise ValueError("not bracketed")
+        lam0 = brentq(excess, low, high, xtol=tol * math.sqrt(0.5 * ct), maxiter=max_iterations)
+    except (ValueError, RuntimeError, InputError):
+        raise SolutionError("steady Peters–He mass flow has no solution with the wake "
+                            "leaving downward") from None
+    return solve(lam0)
+
+
 def peters_he_loads(
     states: PetersHeStates,
     radius: ArrayLike,

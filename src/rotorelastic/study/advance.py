@@ -188,6 +188,10 @@ def advance_ratio_sweep(
         TrimKind.WIND_TUNNEL if aero.has_states else TrimKind.PROPULSIVE)
     if case.rotor is None:
         raise InputError("rotor", "(missing)", "the case needs a rotor (or preset: model_rotor)")
+    if steady is SteadyInflow.PETERS_HE and aero.has_states:
+        raise InputError("--inflow", steady.value,
+                         "drees, uniform or pitt-peters with --aero unsteady or dynamic-stall "
+                         "(the Peters–He trim iterates quasi-steady trims)")
     tick = progress or (lambda: None)
     if trim is TrimKind.PROPULSIVE:
         return _propulsive(case, mu, ct_sigma, shear, method, tick, steady, aero_model, coupled)
@@ -275,7 +279,7 @@ def _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick,
     from rotorelastic.stability.unsteady import unsteady_trim
     from rotorelastic.study.analyses import stability_rotor
     from rotorelastic.trim import WindTunnelTrim
-    from rotorelastic.trim import trim as trim_rotor
+    from rotorelastic.trim.finite_state import trim_with_inflow
 
     rotor = stability_rotor(case, shear)
     drag = case.vehicle.flat_plate_area if case.vehicle is not None else 0.0
@@ -293,8 +297,8 @@ def _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick,
                 eq = trimmed_equilibrium(solution)
                 res = coupled.analyse(rotor, eq, method, reference, aero=lb)
             else:
-                solution = trim_rotor(rotor, float(m), target, _settings(steady),
-                                      initial=initial)
+                solution = trim_with_inflow(rotor, float(m), target, steady,
+                                            harmonics=coupled.harmonics, initial=initial)
                 eq = trimmed_equilibrium(solution)
                 res = coupled.analyse(rotor, eq, method, reference)
             initial, reference = solution.variable_history[-1], res
@@ -316,7 +320,7 @@ def _propulsive(case, mu, ct_sigma, shear, method, tick,
     if aero.has_states:
         return _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady, aero,
                                     coupled)
-    if coupled.choice is not PerturbationInflow.NONE:
+    if coupled.choice is not PerturbationInflow.NONE or steady is SteadyInflow.PETERS_HE:
         return _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady, coupled)
 
     if case.vehicle is None:
@@ -343,13 +347,14 @@ def _propulsive(case, mu, ct_sigma, shear, method, tick,
 
 def _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady: SteadyInflow,
                         coupled: DynamicChoice) -> list[StabilityPoint]:
-    """Propulsive trim, then the multiblade stability with dynamic inflow about it; in
-    hover a thrust trim at zero tilt."""
+    """Propulsive trim (any steady inflow, Peters–He's by its iteration of trims), then
+    the stability about it (multiblade with dynamic inflow); in hover a thrust trim at
+    zero tilt."""
     from rotorelastic.config.vehicle import build_vehicle
     from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO, trimmed_equilibrium
     from rotorelastic.study.analyses import stability_rotor
     from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
-    from rotorelastic.trim import trim as trim_rotor
+    from rotorelastic.trim.finite_state import trim_with_inflow
 
     if case.vehicle is None:
         raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
@@ -358,6 +363,7 @@ def _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady: SteadyI
     points = []
     for cts in ct_sigma:
         initial: np.ndarray | None = None
+        reference: StabilityResult | None = None
         for m in mu:
             start = time.perf_counter()
             hover = float(m) < HOVER_ADVANCE_RATIO
@@ -365,9 +371,11 @@ def _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady: SteadyI
                                                                                    float(cts))
             size = 3 if hover else 7
             guess = initial if initial is not None and len(initial) == size else None
-            tr = trim_rotor(rotor, float(m), target, _settings(steady), initial=guess)
-            res = coupled.analyse(rotor, trimmed_equilibrium(tr), method, None)
+            tr = trim_with_inflow(rotor, float(m), target, steady, harmonics=coupled.harmonics,
+                                  initial=guess)
+            res = coupled.analyse(rotor, trimmed_equilibrium(tr), method, reference)
             initial = tr.variable_history[-1] if len(tr.variable_history) else None
+            reference = res
             points.append(StabilityPoint.of(m, cts, method, Aerodynamics.QUASI_STEADY,
                                             TrimKind.PROPULSIVE, res, tr.shaft_tilt,
                                             tr.controls, coupled.choice))

@@ -27,16 +27,22 @@ from rotorelastic.config import (
 from rotorelastic.config.build import perturbation_inflow, steady_inflow
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
-from rotorelastic.inflow import PerturbationInflow
+from rotorelastic.inflow import PerturbationInflow, SteadyInflow
 from rotorelastic.modes import rotating_modes
 from rotorelastic.rotor import AxialTreatment
 from rotorelastic.section import ShearModel
 from rotorelastic.stability.analysis import StabilityMethod
+from rotorelastic.stability.equilibrium import analyse
 from rotorelastic.stability.linearize import ModeCounts, select_modes
 from rotorelastic.stability.multiblade import dynamic_inflow_stability
-from rotorelastic.stability.trimmed import trimmed_stability
+from rotorelastic.stability.trimmed import (
+    HOVER_ADVANCE_RATIO,
+    trimmed_equilibrium,
+    trimmed_stability,
+)
 from rotorelastic.study.design import fundamental_frequencies
-from rotorelastic.trim import TrimSettings
+from rotorelastic.trim import PropulsiveTrim, TrimSettings, WindTunnelTrim
+from rotorelastic.trim.finite_state import trim_with_inflow
 
 
 def _case(params: Mapping[str, Any], allowed: set[str]):
@@ -177,11 +183,21 @@ def stability_point(params: Mapping[str, Any]) -> dict[str, Any]:
     except ValueError:
         raise InputError("method", params["method"], "floquet or constant") from None
     rotor = stability_rotor(case, _shear(params, case))
-    settings = TrimSettings(inflow=steady_inflow(case).model())
-    point = trimmed_stability(rotor, build_vehicle(case), float(ct_sigma), float(params["mu"]),
-                              method, settings)
-    res, tr = point.result, point.trim
     choice, harmonics = perturbation_inflow(case)
+    steady = steady_inflow(case)
+    if steady is SteadyInflow.PETERS_HE:  # an iteration of trims (trim.finite_state)
+        mu = float(params["mu"])
+        target = (WindTunnelTrim(float(ct_sigma), 0.0) if mu < HOVER_ADVANCE_RATIO
+                  else PropulsiveTrim(build_vehicle(case), float(ct_sigma)))
+        tr = trim_with_inflow(rotor, mu, target, steady,
+                              harmonics=int(params.get("inflow_harmonics", harmonics)))
+        eq = trimmed_equilibrium(tr)
+        res = analyse(rotor, eq, method)[1]
+    else:
+        point = trimmed_stability(rotor, build_vehicle(case), float(ct_sigma),
+                                  float(params["mu"]), method,
+                                  TrimSettings(inflow=steady.model()))
+        res, tr, eq = point.result, point.trim, point.equilibrium
     try:
         choice = PerturbationInflow(params.get("dynamic_inflow", choice.value))
     except ValueError:
@@ -190,7 +206,7 @@ def stability_point(params: Mapping[str, Any]) -> dict[str, Any]:
     model = choice.model()
     if model is not None:
         res = dynamic_inflow_stability(
-            rotor, point.equilibrium, model, method,
+            rotor, eq, model, method,
             harmonics=int(params.get("inflow_harmonics", harmonics))).result
     out: dict[str, Any] = {
         "lag_damping_per_rev": res.lag_damping,
