@@ -35,8 +35,10 @@ def test_choices_are_objects_and_the_default_is_drees():
         SteadyInflow("free-wake")
 
 
-@pytest.mark.parametrize("model", list(SteadyInflow))
+@pytest.mark.parametrize("model", [m for m in SteadyInflow if m is not SteadyInflow.PETERS_HE])
 def test_every_distribution_is_an_induced_inflow(model):
+    """(Peters–He's steady inflow is an iteration of trims, tests/verification/
+    test_peters_he_trim.py; its distribution is checked there.)"""
     inflow = model.model().distribution(0.007, 0.2, math.radians(3.0))
     assert isinstance(inflow, InducedInflow)
     flight = Flight(0.2, math.radians(3.0), inflow)

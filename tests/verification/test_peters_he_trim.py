@@ -23,7 +23,7 @@ import pytest
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
-from rotorelastic.inflow import SteadyInflow
+from rotorelastic.inflow import InducedInflow, SteadyInflow
 from rotorelastic.inflow.dynamic import (
     PetersHeDistribution,
     disk_mean,
@@ -43,6 +43,7 @@ def test_pure_thrust_in_hover_has_the_closed_form_mean(ct):
     inflow = peters_he_steady_state(states, tc, np.zeros(len(states.sine)), 0.0)
     assert disk_mean(inflow) == pytest.approx(0.75 * math.sqrt(ct), rel=1e-12)
     dist = PetersHeDistribution(inflow, 0.0)
+    assert isinstance(dist, InducedInflow)
     assert dist.k_x == pytest.approx(0.0, abs=1e-14)
     np.testing.assert_allclose(dist.induced_at(np.array([0.2, 0.7]), np.array([0.0, 1.0])),
                                math.sqrt(3) * inflow.cosine[0], rtol=1e-14)
