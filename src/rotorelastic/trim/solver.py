@@ -176,6 +176,13 @@ class TrimSettings:
         mismatch by C_W; wind tunnel: by C_T) is below ``tol`` in magnitude.
     response_tol : float
         Relative tolerance of the time-FE residual.
+    response_forcing : float
+        Inexact Newton (Dembo, Eisenstat & Steihaug, SIAM J. Numer. Anal. 19, 1982): a
+        trim step's blade response is solved to ``response_forcing`` times the trim
+        residual before the step (relative time-FE tolerance, never tighter than
+        ``response_tol``), so that the responses far from the trim are not converged to
+        round-off; the converged trim is tested on a response solved to
+        ``response_tol``. 0 solves every response to ``response_tol``.
     max_iterations : int
     fd_step : float
         Forward-difference step of the trim Jacobian (rad; C_T scaled by C_W).
@@ -196,6 +203,7 @@ class TrimSettings:
     mesh: TimeMesh = field(default_factory=TimeMesh)
     tol: float = 1e-9
     response_tol: float = 1e-9
+    response_forcing: float = 1e-2
     max_iterations: int = 25
     fd_step: float = 1e-5
     max_step: float = math.radians(4.0)
@@ -270,6 +278,7 @@ class _Evaluation:
     hub: HubLoads
     flight: Flight
     vehicle: VehicleLoads | None
+    exact: bool = True  # the response solved to the full tolerance
 
 
 @dataclass(frozen=True, eq=False)
@@ -299,6 +308,8 @@ class _Problem:
         self.correction = correction
         self.weight = rotor.solidity * target.ct_sigma
         self.nodal: NDArray | None = None
+        self.x_nodal: NDArray | None = None  # the trim variables of ``nodal``
+        self.sensitivity: NDArray | None = None  # d nodal / dx of the last Jacobian
         self.factor: Any = None
         self.count = 0
         self.linear_count = 0
@@ -335,15 +346,21 @@ class _Problem:
         return Flight(mu, tilt, inflow)
 
     def __call__(self, x: NDArray, keep: bool = True,
-                 exact_jacobian: bool = False) -> _Evaluation:
+                 exact_jacobian: bool = False, tol: float | None = None) -> _Evaluation:
         s, rotor = self.s, self.rotor
         controls = Controls(float(x[0]), float(x[1]), float(x[2]))
         if abs(controls.collective) > s.max_collective:
             raise _Stall
         flight = self.flight(x)
+        initial = self.nodal
+        if initial is not None and self.sensitivity is not None:
+            # the kept response moved along the linear responses of the Jacobian's columns
+            assert self.x_nodal is not None
+            initial = initial + np.tensordot(x - self.x_nodal, self.sensitivity, axes=1)
         try:
-            resp = blade_response(rotor, controls, flight, s.mesh, initial=self.nodal,
-                                  factorization=self.factor, tol=s.response_tol,
+            resp = blade_response(rotor, controls, flight, s.mesh, initial=initial,
+                                  factorization=self.factor,
+                                  tol=s.response_tol if tol is None else max(tol, s.response_tol),
                                   final_jacobian=self.nodal is None or exact_jacobian,
                                   correction=None if self.correction is None
                                   else self.correction.modal)
@@ -352,11 +369,14 @@ class _Problem:
         self.count += 1
         if keep or self.nodal is None:
             self.nodal = resp.solution.nodal
+            self.x_nodal = np.array(x, dtype=float)
             self.factor = resp.solution.factorization
             self.factor_exact = self.nodal is not None and (exact_jacobian or self.count == 1)
         elif resp.solution.factorization is not None:
             self.factor = resp.solution.factorization
-        return self._evaluation(x, resp)
+        ev = self._evaluation(x, resp)
+        ev.exact = tol is None or tol <= s.response_tol
+        return ev
 
     def linear(self, x: NDArray) -> _Evaluation:
         """The trim residual at x from one Newton step of the blade response, taken from
@@ -563,15 +583,22 @@ def trim(
         # response (one Newton step from the kept solution on its own time-FE Jacobian),
         # differenced against the same step from the unperturbed variables so that the
         # solution's own residual cancels.
+        # The columns' linear responses are kept too (d nodal / dx): the next blade
+        # responses start from the kept one moved along them, a first-order prediction.
         if not problem.factor_exact:  # the kept solution again, with its own Jacobian
             problem(xv, exact_jacobian=True)
-        base = problem.linear(xv).residual
+        ref = problem.linear(xv)
+        base, nodal = ref.residual, ref.response.solution.nodal
         n = len(xv)
         jac = np.empty((n, n))
+        sensitivity = np.empty((n, *nodal.shape))
         for k in range(n):
             xp = xv.copy()
             xp[k] += s.fd_step
-            jac[:, k] = (problem.linear(xp).residual - base) / s.fd_step
+            col = problem.linear(xp)
+            jac[:, k] = (col.residual - base) / s.fd_step
+            sensitivity[k] = (col.response.solution.nodal - nodal) / s.fd_step
+        problem.sensitivity = sensitivity
         return jac
 
     ev = evaluate(x)
@@ -584,6 +611,10 @@ def trim(
                   mu, it, norm, problem.count)
         if not np.isfinite(norm):
             raise fail(TrimFailure.NOT_CONVERGED, "trim residual is not finite")
+        if norm <= s.tol and not ev.exact:  # confirmed on a fully converged response
+            ev = evaluate(x)
+            norm = float(np.abs(ev.residual).max())
+            history[-1] = norm
         if norm <= s.tol:
             LOG.info("trim mu = %.3f converged in %d iterations, %d blade responses", mu, it,
                      problem.count)
@@ -605,7 +636,7 @@ def trim(
         # Jacobian is formed afresh at the next iteration.
         for halving in range(4):
             try:
-                new = problem(x + dx)
+                new = problem(x + dx, tol=s.response_forcing * norm)
                 break
             except _Stall:
                 x = x + dx
