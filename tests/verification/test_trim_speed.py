@@ -5,9 +5,13 @@
   (``beam.assemble``), on the model rotor's blade and on one with concentrated masses,
   stiffness-proportional damping and a hinged, sprung root; the compiled kernel equals
   the generated NumPy function.
+* The axial rows of the stiffness from the u and u' rows of the density's Jacobian
+  (``beam.model.axial_stiffness``) are those of the full stiffness.
 * The condensed axial equilibrium (``beam.model.axial_equilibrium``, a chord iteration
   that forms only the u and u' fields again) is the chord iteration on the full residual,
-  and makes the axial rows vanish.
+  and makes the axial rows vanish; its rates and accelerations along a motion
+  (``beam.model.axial_motion``, one chord step from the equilibrium to each displaced
+  state) are the differences of the equilibria solved at those states.
 """
 
 from __future__ import annotations
@@ -19,7 +23,13 @@ import pytest
 from scipy.linalg import lu_factor, lu_solve
 
 from rotorelastic.beam import _generated, assemble, discretize, kernels
-from rotorelastic.beam.model import axial_equilibrium, axial_residual, formed
+from rotorelastic.beam.model import (
+    axial_equilibrium,
+    axial_motion,
+    axial_residual,
+    axial_stiffness,
+    formed,
+)
 from rotorelastic.beam.spanwise import ConcentratedMass, RootHinge, StructuralDamping
 from rotorelastic.config import build_blade, load_case_data
 
@@ -63,15 +73,34 @@ def test_axial_rows_equal_those_of_the_full_residual(blade, nq):
                                at_rest[:, ax], rtol=0, atol=1e-13 * np.abs(at_rest).max())
 
 
-def test_compiled_axial_kernel_equals_numpy():
+@pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
+@pytest.mark.parametrize("nq", [3, 40])
+def test_axial_stiffness_rows_equal_those_of_the_full_stiffness(blade, nq):
+    model = discretize(blade)
+    q, qd, qdd, pitch = _states(model, nq, 4)
+    full = formed(assemble(model, q, qd, qdd, pitch=pitch, rates=False).stiffness)
+    full = full[:, model.axial_dofs, :]
+    ours = axial_stiffness(model, q, qd, qdd, pitch=pitch)
+    np.testing.assert_allclose(ours, full, rtol=0, atol=1e-13 * np.abs(full).max())
+
+
+def test_compiled_axial_kernels_equal_numpy():
     rng = np.random.default_rng(2)
     args = [rng.normal(size=(1300, n)) for n in (14, 14, 14, 21, 6, 5)]
     assert kernels.compiled("axial_residual_density_points", 1300) is not None
+    assert kernels.compiled("axial_density_points", 1300) is not None
     a = kernels.axial_residual_density(*args)
     b = _generated.axial_residual_density(*args)
-    full = _generated.residual_density(*args)[..., :2]
+    e, j_f, *_ = _generated.density(*args)
     np.testing.assert_allclose(a, b, rtol=1e-13, atol=1e-13 * np.abs(b).max())
-    np.testing.assert_allclose(b, full, rtol=1e-13, atol=1e-13 * np.abs(b).max())
+    np.testing.assert_allclose(b, e[..., :2], rtol=1e-13, atol=1e-13 * np.abs(b).max())
+    for ours, numpy_path, full in zip(kernels.axial_density(*args),
+                                      _generated.axial_density(*args),
+                                      (e[..., :2], j_f[..., :2, :]), strict=True):
+        np.testing.assert_allclose(ours, numpy_path, rtol=1e-13,
+                                   atol=1e-13 * np.abs(full).max())
+        np.testing.assert_allclose(numpy_path, full, rtol=1e-13,
+                                   atol=1e-13 * np.abs(full).max())
 
 
 @pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
@@ -95,3 +124,37 @@ def test_axial_equilibrium_is_the_chord_iteration_on_the_full_residual(blade):
     scale = np.abs(assemble(model, q, qd, np.zeros_like(q), pitch=pitch,
                             tangents=False).residual[:, ax]).max()
     assert np.abs(full[:, ax]).max() <= 1e-12 * scale
+
+
+@pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
+def test_axial_motion_is_the_difference_of_solved_equilibria(blade):
+    model = discretize(blade)
+    q, qd, qdd, pitch = _states(model, 36, 5)
+    rng = np.random.default_rng(6)
+    dp, ddp = 0.1 * rng.normal(size=36), 0.1 * rng.normal(size=36)
+    factor = _axial_tangent(model)
+    ax = model.axial_dofs
+
+    def solved(x, theta):
+        return axial_equilibrium(model, x, qd, factor=factor, pitch=theta)
+
+    base = solved(q, pitch)
+    eps = 1e-6
+    ahead = solved(base + eps * qd, pitch + eps * dp)
+    q1, qd1, none = axial_motion(model, q, qd, factor=factor, pitch=pitch, pitch_rate=dp)
+    assert none is None
+    np.testing.assert_array_equal(q1, base)
+    rate = qd[:, ax] + (ahead[:, ax] - (base + eps * qd)[:, ax]) / eps
+    # both sides difference round-off over eps (1e-16 |u| / 1e-6 ~ 1e-10 |u|)
+    np.testing.assert_allclose(qd1[:, ax], rate, rtol=0, atol=1e-8 * np.abs(rate).max())
+    np.testing.assert_array_equal(np.delete(qd1, ax, axis=1), np.delete(qd, ax, axis=1))
+    h = 1e-3
+    sides = [solved(base + s * h * qd + 0.5 * h * h * qdd, pitch + s * h * dp + 0.5 * h * h * ddp)
+             for s in (1.0, -1.0)]
+    _, qd2, qdd2 = axial_motion(model, q, qd, qdd, factor=factor, pitch=pitch, pitch_rate=dp,
+                                pitch_acceleration=ddp, step=h)
+    rate = (sides[0][:, ax] - sides[1][:, ax]) / (2 * h)
+    acc = (sides[0][:, ax] - 2 * base[:, ax] + sides[1][:, ax]) / h**2
+    # round-off over h and over h^2 (1e-16 |u| / 1e-6 for the accelerations)
+    np.testing.assert_allclose(qd2[:, ax], rate, rtol=0, atol=1e-11 * np.abs(rate).max())
+    np.testing.assert_allclose(qdd2[:, ax], acc, rtol=0, atol=1e-8 * np.abs(acc).max())

@@ -200,13 +200,16 @@ def euler_lagrange(d):  # pragma: no cover - exercised through generate()
     return E, jac
 
 
-def _function_source(name, doc, d, exprs_by_slot, with_rates, printer, residual_only=False,
-                     width=None):
-    """Source lines of one generated function (common subexpressions eliminated); ``width``
-    is the length of the returned e (all the fields by default)."""
+def _function_source(name, doc, d, exprs_by_slot, with_rates, printer, outputs=None):
+    """Source lines of one generated function (common subexpressions eliminated);
+    ``outputs`` maps each returned array to its shape at a point (by default e, the three
+    Jacobians and the two energies)."""
     import sympy as sp
 
     n = len(FIELDS)
+    if outputs is None:
+        outputs = {"e": (n,), "j_f": (n, n), "j_fd": (n, n), "j_fdd": (n, n), "strain": (),
+                   "kinetic": ()}
     slots = [slot for slot, _ in exprs_by_slot]
     replacements, reduced = sp.cse(
         [e for _, e in exprs_by_slot], symbols=sp.numbered_symbols("t"), optimizations=None
@@ -238,21 +241,16 @@ def _function_source(name, doc, d, exprs_by_slot, with_rates, printer, residual_
         lines.append(f"    {sym} = geometry[..., {i}]")
     for sym, e in replacements:
         lines.append(f"    {sym} = {pr(e)}")
-    lines.append(f"    e = np.zeros(shape + ({n if width is None else width},))")
-    if not residual_only:
-        lines += [
-            f"    j_f = np.zeros(shape + ({n}, {n}))",
-            f"    j_fd = np.zeros(shape + ({n}, {n}))",
-            f"    j_fdd = np.zeros(shape + ({n}, {n}))",
-        ]
+    for out, point_shape in outputs.items():
+        if out not in ("strain", "kinetic"):
+            lines.append(f"    {out} = np.zeros(shape + {tuple(point_shape)!r})")
     for (slot, idx), e in zip(slots, reduced, strict=True):
         if slot in ("strain", "kinetic"):
             lines.append(f"    {slot} = zero + ({pr(e)})")
         else:
             index = ", ".join(str(i) for i in idx)
             lines.append(f"    {slot}[..., {index}] = {pr(e)}")
-    full = "    return e, j_f, j_fd, j_fdd, strain, kinetic"
-    lines.append("    return e" if residual_only else full)
+    lines.append("    return " + ", ".join(outputs))
     return lines
 
 
@@ -345,7 +343,7 @@ def generate() -> str:  # pragma: no cover - run by the regeneration test
     ]
     residual = [(slot, e) for slot, e in exprs if slot[0] == "e"]
     lines += _function_source("residual_density", doc_residual, d, residual, True, printer,
-                              residual_only=True)
+                              outputs={"e": (n,)})
     doc_axial = [
         '    """The components of e conjugate to ``AXIAL_FIELDS`` (u, u\'), e[..., :2] of',
         "    ``residual_density``: all the residual rows of the axial DOF need (their",
@@ -357,8 +355,22 @@ def generate() -> str:  # pragma: no cover - run by the regeneration test
     axial_slots = [FIELDS.index(name) for name in AXIAL_FIELDS]
     assert axial_slots == list(range(len(AXIAL_FIELDS)))  # e[..., k] is slot k
     axial = [(slot, e) for slot, e in residual if slot[1][0] in axial_slots]
+    n_ax = len(AXIAL_FIELDS)
     lines += _function_source("axial_residual_density", doc_axial, d, axial, True, printer,
-                              residual_only=True, width=len(AXIAL_FIELDS))
+                              outputs={"e": (n_ax,)})
+    doc_axial_density = [
+        '    """The rows of e and of its Jacobian j_f conjugate to ``AXIAL_FIELDS``',
+        "    (e[..., :2] and j_f[..., :2, :] of ``density``): the axial rows of the",
+        "    stiffness.",
+        "",
+        "    Parameters as in ``density``; returns e : ndarray (..., 2) and",
+        "    j_f : ndarray (..., 2, 14).",
+        '    """',
+    ]
+    axial_rows = axial + [(slot, e) for slot, e in exprs
+                          if slot[0] == "j_f" and slot[1][0] in axial_slots]
+    lines += _function_source("axial_density", doc_axial_density, d, axial_rows, True, printer,
+                              outputs={"e": (n_ax,), "j_f": (n_ax, n)})
     return "\n".join(lines) + "\n"
 
 

@@ -32,6 +32,7 @@ _KERNELS = (
      "e, j_f, j_fd, j_fdd, strain, kinetic"),
     ("axial_residual_density", "axial_residual_density_points",
      "f, fd, fdd, k, mass, geometry", "e"),
+    ("axial_density", "axial_density_points", "f, fd, fdd, k, mass, geometry", "e, j_f"),
 )
 
 
@@ -116,66 +117,62 @@ def _count(shape: tuple[int, ...]) -> int:
 
 def _flat(shape: tuple[int, ...], a: NDArray) -> NDArray:
     a = np.asarray(a, dtype=float)
-    a = np.broadcast_to(a, (*shape, a.shape[-1]))
+    if a.shape[:-1] != shape:
+        a = np.broadcast_to(a, (*shape, a.shape[-1]))
     return np.ascontiguousarray(a.reshape(-1, a.shape[-1]))
 
 
-def _outputs(shape: tuple[int, ...], jacobians: bool, width: int):
-    n = _generated.N_FIELDS
-    count = int(np.prod(shape, dtype=np.int64))
-    e = np.zeros((count, width))
-    if not jacobians:
-        return (e,)
-    return (e, np.zeros((count, n, n)), np.zeros((count, n, n)), np.zeros((count, n, n)),
-            np.zeros(count), np.zeros(count))
+_N = _generated.N_FIELDS
+_N_AXIAL = 2
+_FULL = ((_N,), (_N, _N), (_N, _N), (_N, _N), (), ())
+"""Shapes at a point of the outputs of ``density``: e, j_f, j_fd, j_fdd, strain, kinetic."""
 
 
-def _shaped(shape: tuple[int, ...], outs):
-    n = _generated.N_FIELDS
-    e, *rest = outs
-    if not rest:
-        return e.reshape((*shape, e.shape[-1]))
-    jf, jfd, jfdd, strain, kinetic = rest
-    return (e.reshape((*shape, n)), jf.reshape((*shape, n, n)), jfd.reshape((*shape, n, n)),
-            jfdd.reshape((*shape, n, n)), strain.reshape(shape), kinetic.reshape(shape))
-
-
-def _run(kernel_name: str, fallback, jacobians: bool, *inputs: NDArray,
-         width: int = _generated.N_FIELDS):
+def _run(kernel_name: str, fallback, outputs: tuple[tuple[int, ...], ...], *inputs: NDArray):
     """``fallback(*inputs)`` through the compiled kernel ``kernel_name`` where it is
-    available (inputs broadcast against each other, the last axis their entries; e has
-    ``width`` entries)."""
+    available (inputs broadcast against each other, the last axis their entries; the
+    outputs of the shapes ``outputs`` at a point)."""
     shape = np.broadcast_shapes(*(a.shape[:-1] for a in inputs))
-    kernel = compiled(kernel_name, _count(shape))
+    count = _count(shape)
+    kernel = compiled(kernel_name, count)
     if kernel is None:
         return fallback(*inputs)
-    outs = _outputs(shape, jacobians, width)
+    outs = [np.zeros((count, *s)) for s in outputs]
     kernel(*(_flat(shape, a) for a in inputs), *outs)
-    return _shaped(shape, outs)
+    shaped = tuple(o.reshape((*shape, *s)) for o, s in zip(outs, outputs, strict=True))
+    return shaped if len(shaped) > 1 else shaped[0]
 
 
 def density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: NDArray,
             geometry: NDArray):
     """``_generated.density`` through the compiled kernel where it is available."""
-    return _run("density_points", _generated.density, True, f, fd, fdd, k, mass, geometry)
+    return _run("density_points", _generated.density, _FULL, f, fd, fdd, k, mass, geometry)
 
 
 def density_at_rest(f: NDArray, k: NDArray, mass: NDArray, geometry: NDArray):
     """``_generated.density_at_rest`` through the compiled kernel where it is available."""
-    return _run("density_at_rest_points", _generated.density_at_rest, True, f, k, mass,
+    return _run("density_at_rest_points", _generated.density_at_rest, _FULL, f, k, mass,
                 geometry)
 
 
 def residual_density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: NDArray,
                      geometry: NDArray) -> NDArray:
     """``_generated.residual_density`` through the compiled kernel where it is available."""
-    return _run("residual_density_points", _generated.residual_density, False, f, fd, fdd, k,
-                mass, geometry)
+    return _run("residual_density_points", _generated.residual_density, ((_N,),), f, fd, fdd,
+                k, mass, geometry)
 
 
 def axial_residual_density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: NDArray,
                            geometry: NDArray) -> NDArray:
     """``_generated.axial_residual_density`` (e[..., :2], the u and u' components) through
     the compiled kernel where it is available."""
-    return _run("axial_residual_density_points", _generated.axial_residual_density, False, f,
-                fd, fdd, k, mass, geometry, width=2)
+    return _run("axial_residual_density_points", _generated.axial_residual_density,
+                ((_N_AXIAL,),), f, fd, fdd, k, mass, geometry)
+
+
+def axial_density(f: NDArray, fd: NDArray, fdd: NDArray, k: NDArray, mass: NDArray,
+                  geometry: NDArray) -> tuple[NDArray, NDArray]:
+    """``_generated.axial_density`` (e[..., :2] and j_f[..., :2, :]) through the compiled
+    kernel where it is available."""
+    return _run("axial_density_points", _generated.axial_density,
+                ((_N_AXIAL,), (_N_AXIAL, _N)), f, fd, fdd, k, mass, geometry)

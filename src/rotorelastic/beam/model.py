@@ -436,6 +436,16 @@ class BladeModel:
         return np.ascontiguousarray((self._axial_field_map * w2[None, :]).T)
 
     @cached_property
+    def _point_field_map(self) -> NDArray:
+        """The field quantities at the Gauss points, then at the concentrated masses, from
+        the free DOF: ((n_elements n_gauss + n_points), 14, n_dof)."""
+        ne, ng, nf, _ = self.shape.shape
+        per_dof = self._field_map.reshape(self.n_dof, ne * ng, nf)
+        if self.n_points:
+            per_dof = np.concatenate([per_dof, self.point_fields(np.eye(self.n_dof))], axis=1)
+        return np.ascontiguousarray(np.transpose(per_dof, (1, 2, 0)))
+
+    @cached_property
     def _weighted_shape_t(self) -> NDArray:
         """(w S)^T stacked over the Gauss points: (n_elements, 23, n_gauss * 14)."""
         ne, ng, nf, nd = self.shape.shape
@@ -767,7 +777,9 @@ def _point_inputs(model: BladeModel, q: NDArray, qd: NDArray | None, qdd: NDArra
     def fields_of(x: NDArray | None) -> NDArray:
         if x is None:
             return np.zeros((*batch, ne * ng + npt, nf))
-        xb = np.broadcast_to(np.asarray(x, dtype=float), (*batch, model.n_dof))
+        xb = np.asarray(x, dtype=float)
+        if xb.shape[:-1] != batch:
+            xb = np.broadcast_to(xb, (*batch, model.n_dof))
         out = model.fields(xb).reshape((*batch, ne * ng, nf))
         if npt:
             out = np.concatenate([out, model.point_fields(xb)], axis=-2)
@@ -796,6 +808,7 @@ def assemble(
     field_loads: NDArray | None = None,
     tangents: bool = True,
     damping: bool = True,
+    mass_matrix: bool = True,
 ) -> BeamSystem:
     """Nonlinear residual and exact tangents of the blade at a state.
 
@@ -824,6 +837,9 @@ def assemble(
     damping : bool
         With ``rates``, also form the damping (Coriolis) matrix; False leaves it None
         (the real modes need the stiffness and mass alone).
+    mass_matrix : bool
+        With ``rates``, also form the mass matrix; False leaves it None (a linearization
+        whose modal mass is known needs the stiffness and damping alone).
 
     Returns
     -------
@@ -878,7 +894,8 @@ def assemble(
 
     mats = [
         matrix(j) if wanted and j is not None else None
-        for j, wanted in ((j_f, tangents), (j_fd, rates and damping), (j_fdd, rates))
+        for j, wanted in ((j_f, tangents), (j_fd, rates and damping),
+                          (j_fdd, rates and mass_matrix))
     ]
     k_s = model.root_springs
     if k_s is not None:
@@ -938,6 +955,30 @@ def axial_residual(
     return _axial_rows(model, p, np.asarray(q, dtype=float), qd)
 
 
+def axial_stiffness(
+    model: BladeModel,
+    q: NDArray,
+    qd: NDArray | None = None,
+    qdd: NDArray | None = None,
+    *,
+    rotor_speed: float | NDArray | None = None,
+    pitch: float | NDArray | None = None,
+) -> NDArray:
+    """The rows of the axial DOF of the stiffness of :func:`assemble`, d residual_a / d q
+    (..., n_axial, n_dof), from the u and u' rows of the density's Jacobian alone
+    (``derive.AXIAL_FIELDS``); equal to ``assemble(...).stiffness[..., axial_dofs, :]`` to
+    round-off. Arguments as in :func:`assemble`.
+    """
+    batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
+    _, j_f = kernels.axial_density(p.f, p.fd, p.fdd, p.stiffness, p.mass, p.geometry)
+    jf = np.matmul(j_f, model._point_field_map)  # (..., points, 2, n_dof)
+    rows = np.matmul(model._axial_integration.T, jf.reshape((*batch, -1, model.n_dof)))
+    if model.root_springs is not None:
+        ax = model.axial_dofs
+        rows[..., np.arange(len(ax)), ax] += model.root_springs[ax]
+    return rows
+
+
 def axial_equilibrium(
     model: BladeModel,
     q: NDArray,
@@ -967,18 +1008,85 @@ def axial_equilibrium(
         Not converged in ``max_iterations``.
     """
     batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
+    return _solve_axial_rows(model, batch, p, q, qd, factor, tol, max_iterations)
+
+
+def axial_motion(
+    model: BladeModel,
+    q: NDArray,
+    qd: NDArray,
+    qdd: NDArray | None = None,
+    *,
+    factor: tuple,
+    pitch: NDArray,
+    pitch_rate: NDArray,
+    pitch_acceleration: NDArray | None = None,
+    rotor_speed: float | NDArray | None = None,
+    tol: float = 1e-12,
+    max_iterations: int = 25,
+    step: float = 1e-6,
+) -> tuple[NDArray, NDArray, NDArray | None]:
+    """The axial DOF in equilibrium and their rates (and accelerations) along a motion.
+
+    Returns (q, q', q'') (..., n_dof): q as :func:`axial_equilibrium` gives it (the axial
+    inertia neglected, so the accelerations do not enter the equilibrium), q' and q''
+    with their axial components replaced by the derivatives of that equilibrium along the
+    motion (q', q'' and the pitch's rate ``pitch_rate`` and acceleration
+    ``pitch_acceleration``). Without ``qdd``: a forward difference of ``step`` (q''
+    returned as None); with it, central differences of ``step`` between the equilibria at
+    the states q +- step q' + step^2 q'' / 2 (and the pitch likewise). Each of those is the
+    chord step -K_aa^-1 r_a from q: the axial rows being linear in the axial DOF, one step
+    is the equilibrium there to round-off; the fields of those states are those of q
+    shifted by the fields of its rates.
+    """
+    batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
+    f_acc = p.fdd
+    p = dataclasses.replace(p, fdd=np.zeros_like(p.f))  # no axial inertia
+    q = _solve_axial_rows(model, batch, p, q, qd, factor, tol, max_iterations)
+    ax = model.axial_dofs
+    n_ax = len(ax)
+    qd = np.array(np.broadcast_to(np.asarray(qd, dtype=float), q.shape))
+
+    def chord_step(f_shift: NDArray, q_shift: NDArray, pitch_shift: NDArray) -> NDArray:
+        geometry = p.geometry.copy()
+        geometry[..., 1] += np.broadcast_to(pitch_shift, batch)[..., None]
+        trial = dataclasses.replace(p, f=p.f + f_shift, geometry=geometry)
+        res = _axial_rows(model, trial, q + q_shift, qd)
+        return lu_solve(factor, -res.reshape(-1, n_ax).T).T.reshape(res.shape)
+
+    theta_d = np.asarray(pitch_rate, dtype=float)
+    if qdd is None:
+        du = chord_step(step * p.fd, step * qd, step * theta_d)
+        qd[..., ax] += du / step
+        return q, qd, None
+    qdd = np.array(np.broadcast_to(np.asarray(qdd, dtype=float), q.shape))
+    theta_dd = 0.0 if pitch_acceleration is None else np.asarray(pitch_acceleration, float)
+    h = step
+    plus, minus = (chord_step(sign * h * p.fd + 0.5 * h * h * f_acc,
+                              sign * h * qd + 0.5 * h * h * qdd,
+                              sign * h * theta_d + 0.5 * h * h * theta_dd)
+                   for sign in (1.0, -1.0))
+    qd[..., ax] += (plus - minus) / (2 * h)
+    qdd[..., ax] += (plus + minus) / h**2
+    return q, qd, qdd
+
+
+def _solve_axial_rows(model: BladeModel, batch: tuple[int, ...], p: _PointInputs, q: NDArray,
+                      qd: NDArray | None, factor: tuple, tol: float,
+                      max_iterations: int) -> NDArray:
+    """The chord iteration of :func:`axial_equilibrium` on the point inputs ``p`` (of q);
+    on return the u and u' fields of ``p`` are those of the solution."""
     q = np.array(np.broadcast_to(np.asarray(q, dtype=float), (*batch, model.n_dof)))
     ax = model.axial_dofs
     n_ax = len(ax)
     amap = model._axial_field_map
     f_shape = (*batch, p.f.shape[-2], len(AXIAL_FIELDS))
     scale = max(1.0, float(np.abs(q[..., ax]).max())) if q.size else 1.0
-    for it in range(max_iterations):
-        if it:
-            p.f[..., : len(AXIAL_FIELDS)] = (q[..., ax] @ amap).reshape(f_shape)
+    for _ in range(max_iterations):
         res = _axial_rows(model, p, q, qd)
         du = lu_solve(factor, -res.reshape(-1, n_ax).T).T.reshape(res.shape)
         q[..., ax] += du
+        p.f[..., : len(AXIAL_FIELDS)] = (q[..., ax] @ amap).reshape(f_shape)
         if not du.size or np.abs(du).max() <= tol * scale:
             return q
     raise SolutionError("axial equilibrium of the blade did not converge")

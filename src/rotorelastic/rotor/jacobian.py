@@ -36,7 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rotorelastic.beam import assemble
-from rotorelastic.beam.model import formed, generalized_load
+from rotorelastic.beam.model import axial_stiffness, formed, generalized_load
 from rotorelastic.rotor.model import (
     AeroLoads,
     AxialTreatment,
@@ -63,18 +63,19 @@ def _condensation(rotor: RotorModel, controls: Controls, state: BladeState, step
     """
     ax = rotor.axial
     zero = np.zeros_like(state.q)
-    sys = assemble(rotor.beam, state.q, state.qd, zero, pitch=state.pitch)
+    sys = assemble(rotor.beam, state.q, state.qd, zero, pitch=state.pitch, mass_matrix=False)
     k, c = formed(sys.stiffness), formed(sys.damping)
     phi = rotor.basis
     if rotor.axial_treatment is AxialTreatment.MODAL:
         g_q = np.broadcast_to(phi, (len(state.psi), *phi.shape)).copy()
         return k, c, g_q, np.zeros_like(g_q), np.zeros_like(g_q)
-    theta_d = controls.pitch_rate(state.psi)[:, None]
-    ahead = formed(assemble(rotor.beam, state.q + step * state.qd, state.qd, zero,
-                            pitch=state.pitch + step * theta_d[:, 0], rates=False).stiffness)
-    behind = formed(assemble(rotor.beam, state.q - step * state.qd, state.qd, zero,
-                             pitch=state.pitch - step * theta_d[:, 0], rates=False).stiffness)
-    dk_a = (ahead[:, ax, :] - behind[:, ax, :]) / (2 * step)
+    theta_d = controls.pitch_rate(state.psi)
+    # the axial rows of the stiffness ahead and behind along the motion (beam.model.
+    # axial_stiffness: the rows alone, from the u and u' rows of the density's Jacobian)
+    ahead, behind = (axial_stiffness(rotor.beam, state.q + sign * step * state.qd, state.qd,
+                                     zero, pitch=state.pitch + sign * step * theta_d)
+                     for sign in (1.0, -1.0))
+    dk_a = (ahead - behind) / (2 * step)
     k_aa = k[:, ax][:, :, ax]
     t_q = -np.linalg.solve(k_aa, k[:, ax, :] @ phi)  # (nq, nax, n)
     t_d = -np.linalg.solve(k_aa, c[:, ax, :] @ phi)

@@ -41,6 +41,7 @@ import dataclasses
 import enum
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
@@ -59,7 +60,7 @@ from rotorelastic.aero import (
 )
 from rotorelastic.beam import Blade, BladeModel, assemble, discretize
 from rotorelastic.beam.derive import FIELDS
-from rotorelastic.beam.model import axial_equilibrium, formed
+from rotorelastic.beam.model import axial_motion, formed
 from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.frames import rotating_to_hub, undeformed_to_rotating
 from rotorelastic.inflow.drees import InducedInflow
@@ -276,6 +277,20 @@ class RotorModel:
     def control_pitch(self, controls: Controls, psi: NDArray | float) -> NDArray:
         """Pitch added to the built-in distribution so that theta(0.75 R) follows controls."""
         return controls.pitch(psi) - self.builtin_pitch_075
+
+    @cached_property
+    def section_map(self) -> NDArray[np.float64]:
+        """The linear map from the blade's DOF to what the aerodynamics reads at the Gauss
+        points, (n_dof, n_elements n_gauss 6): the displacement of the elastic axis
+        (u, v_b + v_s, w_b + w_s) turned into the hub-rotating frame by the precone, then
+        the bending slopes v_b', w_b' and the elastic twist phi."""
+        b = self.beam
+        per_dof = b.fields(np.eye(b.n_dof)).reshape(b.n_dof, -1, len(FIELDS))
+        tp = undeformed_to_rotating(b.blade.precone)
+        disp = np.stack([per_dof[..., _F["u"]], per_dof[..., _F["vb"]] + per_dof[..., _F["vs"]],
+                         per_dof[..., _F["wb"]] + per_dof[..., _F["ws"]]], axis=-1) @ tp.T
+        rest = per_dof[..., [_F["vb_x"], _F["wb_x"], _F["phi"]]]
+        return np.ascontiguousarray(np.concatenate([disp, rest], axis=-1).reshape(b.n_dof, -1))
 
 
 def basis_mode_indices(rotor: RotorModel) -> list[int]:
@@ -520,25 +535,6 @@ class BladeState:
     pitch: NDArray[np.float64]  # control pitch added to the built-in distribution
 
 
-def _solve_axial(
-    rotor: RotorModel,
-    q: NDArray,
-    qd: NDArray,
-    pitch: NDArray,
-    tol: float = 1e-12,
-    max_iter: int = 25,
-) -> NDArray:
-    """q with its axial DOF making the axial residual vanish (the axial inertia
-    neglected: the accelerations do not enter).
-
-    Chord iteration with the axial tangent at q0 (``beam.model.axial_equilibrium``: the
-    axial rows are linear in the axial DOF, so it is exact in one step and confirmed in a
-    second), on the u and u' components of the density alone.
-    """
-    return axial_equilibrium(rotor.beam, q, qd, factor=rotor.axial_lu, pitch=pitch, tol=tol,
-                             max_iterations=max_iter)
-
-
 def expand(
     rotor: RotorModel,
     controls: Controls,
@@ -552,8 +548,8 @@ def expand(
 
     With the axial DOF condensed they solve their equilibrium at each instant (from
     ``axial_guess`` if given), and their rates follow from the derivative of that solution
-    along the motion (a directional difference). With ``AxialTreatment.MODAL`` every DOF is
-    q0 + Phi r (``axial_guess`` is not used).
+    along the motion (a directional difference, ``beam.model.axial_motion``). With
+    ``AxialTreatment.MODAL`` every DOF is q0 + Phi r (``axial_guess`` is not used).
     """
     psi = np.atleast_1d(np.asarray(psi, dtype=float))
     r = np.atleast_2d(r)
@@ -569,25 +565,18 @@ def expand(
         return BladeState(psi, q, qd, qdd, pitch)
     if axial_guess is not None:
         q[:, ax] = axial_guess
-    q = _solve_axial(rotor, q, qd, pitch)
+    dp = controls.pitch_rate(psi)
     if rdd is None or not np.any(rdd):
-        eps = 1e-6
-        ahead = q + eps * qd
-        ahead = _solve_axial(rotor, ahead, qd, pitch + eps * controls.pitch_rate(psi))
-        qd[:, ax] = (ahead[:, ax] - q[:, ax]) / eps
+        q, qd, _ = axial_motion(rotor.beam, q, qd, factor=rotor.axial_lu, pitch=pitch,
+                                pitch_rate=dp)
         return BladeState(psi, q, qd, qdd, pitch)
     # With accelerations: the axial solution along the local motion
     # q(psi + h) = q + h q' + h^2 q'' / 2 (and the control pitch likewise), differenced
     # centrally for the axial rates and accelerations (the force summation needs the
     # radial acceleration of the bending foreshortening).
-    h = 1e-3
-    dp, ddp = controls.pitch_rate(psi), controls.pitch_acceleration(psi)
-    sides = []
-    for sign in (1.0, -1.0):
-        trial = q + sign * h * qd + 0.5 * h * h * qdd
-        sides.append(_solve_axial(rotor, trial, qd, pitch + sign * h * dp + 0.5 * h * h * ddp))
-    qd[:, ax] = (sides[0][:, ax] - sides[1][:, ax]) / (2 * h)
-    qdd[:, ax] = (sides[0][:, ax] - 2 * q[:, ax] + sides[1][:, ax]) / h**2
+    q, qd, qdd = axial_motion(rotor.beam, q, qd, qdd, factor=rotor.axial_lu, pitch=pitch,
+                              pitch_rate=dp,
+                              pitch_acceleration=controls.pitch_acceleration(psi), step=1e-3)
     return BladeState(psi, q, qd, qdd, pitch)
 
 
@@ -610,37 +599,29 @@ def aero_loads(
 ) -> AeroLoads:
     """Quasi-steady (or chosen model's) section loads from the deformed blade."""
     model = rotor.beam
-    f = model.fields(state.q)  # (nq, ne, ng, 14)
-    fd = model.fields(state.qd)
-    fdd = model.fields(state.qdd)
+    nq = len(state.psi)
+    shape = (nq, *model.weights.shape, 6)
+    smap = rotor.section_map
+    # displacement (hub-rotating frame), bending slopes and elastic twist, and their rates
+    s = (state.q @ smap).reshape(shape)
+    sd = (state.qd @ smap).reshape(shape)
+    sdd = (state.qdd @ smap).reshape(shape) if np.any(state.qdd) else None
     hub = model.blade.hub_length / model.blade.radius
     x = model.geometry[:, 0].reshape(model.weights.shape)
     psi = state.psi[:, None, None] * np.ones_like(x)[None]
-    u, v, w = (
-        f[..., _F["u"]],
-        f[..., _F["vb"]] + f[..., _F["vs"]],
-        f[..., _F["wb"]] + f[..., _F["ws"]],
-    )
-    ud, vd, wd = (
-        fd[..., _F["u"]],
-        fd[..., _F["vb"]] + fd[..., _F["vs"]],
-        fd[..., _F["wb"]] + fd[..., _F["ws"]],
-    )
-    udd = fdd[..., _F["u"]]
-    vdd = fdd[..., _F["vb"]] + fdd[..., _F["vs"]]
-    wdd = fdd[..., _F["wb"]] + fdd[..., _F["ws"]]
     tp = undeformed_to_rotating(model.blade.precone)
-    pos_b = np.stack([hub + x + u, v, w], axis=-1)
-    vel_b = np.stack([ud, vd, wd], axis=-1)
-    acc_b = np.stack([udd, vdd, wdd], axis=-1)
-    position = pos_b @ tp.T
-    velocity = vel_b @ tp.T
-    acceleration = acc_b @ tp.T
-    rot = np.einsum("ij,...jk->...ik", tp, _slope_axes(f))
+    origin = (hub + x)[..., None] * tp[:, 0]  # the undeformed axis, (hub + x, 0, 0) turned
+    position = s[..., :3] + origin
+    velocity = sd[..., :3]
+    acceleration = None if sdd is None else sdd[..., :3]
+    rot = np.matmul(tp, _slope_axes_of(s[..., 3], s[..., 4]))
     builtin = model.geometry[:, 1].reshape(model.weights.shape)
-    theta = builtin[None] + state.pitch[:, None, None] + f[..., _F["phi"]]
-    theta_d = controls.pitch_rate(state.psi)[:, None, None] + fd[..., _F["phi"]]
-    theta_dd = controls.pitch_acceleration(state.psi)[:, None, None] + fdd[..., _F["phi"]]
+    theta = builtin[None] + state.pitch[:, None, None] + s[..., 5]
+    theta_d = controls.pitch_rate(state.psi)[:, None, None] + sd[..., 5]
+    theta_dd = np.broadcast_to(controls.pitch_acceleration(state.psi)[:, None, None],
+                               theta.shape)
+    if sdd is not None:
+        theta_dd = theta_dd + sdd[..., 5]
     sec_state = SectionState(
         psi=psi,
         position=position,
@@ -663,7 +644,7 @@ def aero_loads(
     loads = rotor.aero.loads(kin, rotor.section_geometry())
     if rotor.tip_loss is TipLoss.PRANDTL:
         loads = _with_tip_loss(loads, kin, tip_loss_factor(rotor, flight), rotor)
-    fl = field_loads(loads, model.blade.precone, f.shape[:-1], rotor.aero_weight)
+    fl = field_loads(loads, model.blade.precone, shape[:-1], rotor.aero_weight)
     return AeroLoads(fl, loads, kin)
 
 
@@ -752,7 +733,7 @@ def _modal_residual(rotor, controls, flight, psi, r, rd, axial_guess=None):
         rotor.beam,
         state.q,
         state.qd,
-        np.zeros_like(state.q),
+        None,  # zero accelerations
         pitch=state.pitch,
         tangents=False,
         field_loads=loads.field_loads,
@@ -839,40 +820,31 @@ def root_loads(
     model = rotor.beam
     loads = aero_loads(rotor, controls, flight, state)
     section = loads.section if sections is None else sections
-    f = model.fields(state.q)
-    fd = model.fields(state.qd)
-    fdd = model.fields(state.qdd)
     shape = model.weights.shape
+    smap = rotor.section_map
+    nq = len(state.psi)
+
+    def displacement(x: NDArray) -> NDArray:  # of the elastic axis, hub-rotating frame
+        return (x @ smap).reshape(nq, *shape, 6)[..., :3]
+
     x = model.geometry[:, 0].reshape(shape)
     hub = model.blade.hub_length / model.blade.radius
     tp = undeformed_to_rotating(model.blade.precone)
-
-    def vec(g, with_x):
-        return _displacement(g, x if with_x else 0.0, tp)
-
-    arm = vec(f, True)  # from the root, hub-rotating frame
+    arm = displacement(state.q) + x[..., None] * tp[:, 0]  # from the root
     mass = model.mass.reshape((*shape, -1))
-    offset = np.stack([np.zeros(shape), mass[..., 1], mass[..., 2]], axis=-1)
     sec = loads.kinematics.slope_rotation  # unpitched deformed axes (..., 3, 3)
     theta = loads.kinematics.pitch
     c, s_ = np.cos(theta), np.sin(theta)
     # mass-centre offset (0, y_c, z_c) in the pitched section, in the hub-rotating frame
-    off_pitched = np.stack(
-        [
-            np.zeros_like(theta),
-            offset[..., 1] * c - offset[..., 2] * s_,
-            offset[..., 1] * s_ + offset[..., 2] * c,
-        ],
-        axis=-1,
-    )
-    arm_cm = arm + np.einsum("...ij,...j->...i", sec, off_pitched)
+    off_eta = mass[..., 1] * c - mass[..., 2] * s_
+    off_zeta = mass[..., 1] * s_ + mass[..., 2] * c
+    arm_cm = arm + sec[..., :, 1] * off_eta[..., None] + sec[..., :, 2] * off_zeta[..., None]
     position = arm_cm + np.array([hub, 0.0, 0.0])
-    vel = vec(fd, False)
-    acc = vec(fdd, False)
+    vel = displacement(state.qd)
+    acc = displacement(state.qdd)
     om = float(model.rotor_speed_ratio(None))
-    omega = np.array([0.0, 0.0, om])
-    coriolis = 2.0 * np.cross(omega, vel)
-    centripetal = np.cross(omega, np.cross(omega, position))
+    coriolis = 2.0 * _spin(om, vel)
+    centripetal = _spin(om, _spin(om, position))
     inertial = -mass[..., 0:1] * (acc + coriolis + centripetal)
     weight = rotor.aero_weight
     assert weight is not None  # set in __post_init__
@@ -884,14 +856,23 @@ def root_loads(
         + (section.moment * weight)[..., None] * xi
     )
     w = model.weights
-    force_on_blade = np.einsum("qegk,eg->qk", aero + inertial, w)
-    moment_on_blade = np.einsum("qegk,eg->qk", moment_density, w)
+    force_on_blade = np.tensordot(aero + inertial, w, axes=([1, 2], [0, 1]))
+    moment_on_blade = np.tensordot(moment_density, w, axes=([1, 2], [0, 1]))
     if model.n_points:
         pf, pm_ = _point_inertial_loads(model, state, om)
         force_on_blade = force_on_blade + pf
         moment_on_blade = moment_on_blade + pm_
     # the hub holds the blade against these loads; the blade pushes on the hub with them
     return RootLoads(state.psi, force_on_blade, moment_on_blade)
+
+
+def _spin(om: float, v: NDArray) -> NDArray:
+    """Omega Z x v for vectors v (..., 3) of the hub-rotating frame."""
+    out = np.empty_like(v)
+    out[..., 0] = -om * v[..., 1]
+    out[..., 1] = om * v[..., 0]
+    out[..., 2] = 0.0
+    return out
 
 
 def _displacement(g: NDArray, x: NDArray | float, tp: NDArray) -> NDArray:
@@ -932,15 +913,23 @@ def _point_inertial_loads(model: BladeModel, state: BladeState, om: float):
 
 def _slope_axes(f: NDArray) -> NDArray:
     """Unpitched deformed section axes (..., 3, 3) in the undeformed frame (columns xi,
-    eta, zeta) from the bending slopes, small-angle and orthonormalized."""
-    sv, sw = f[..., _F["vb_x"]], f[..., _F["wb_x"]]
-    xi = np.stack([np.ones_like(sv), sv, sw], axis=-1)
-    xi /= np.linalg.norm(xi, axis=-1, keepdims=True)
-    eta = np.stack([-sv, np.ones_like(sv), np.zeros_like(sv)], axis=-1)
-    eta -= np.sum(eta * xi, axis=-1, keepdims=True) * xi
-    eta /= np.linalg.norm(eta, axis=-1, keepdims=True)
-    zeta = np.cross(xi, eta)
-    return np.stack([xi, eta, zeta], axis=-1)
+    eta, zeta) from the bending slopes of field vectors ``f``."""
+    return _slope_axes_of(f[..., _F["vb_x"]], f[..., _F["wb_x"]])
+
+
+def _slope_axes_of(sv: NDArray, sw: NDArray) -> NDArray:
+    """Unpitched deformed section axes (..., 3, 3) in the undeformed frame (columns xi,
+    eta, zeta) from the bending slopes v_b', w_b', small-angle and orthonormalized:
+    xi = (1, v', w') / |.|, eta = (-v', 1, 0) / |.| (already normal to xi), zeta = xi x eta."""
+    n_xi = 1.0 / np.sqrt(1.0 + sv * sv + sw * sw)
+    n_eta = 1.0 / np.sqrt(1.0 + sv * sv)
+    a, b, c = n_xi, sv * n_xi, sw * n_xi
+    d, e = -sv * n_eta, n_eta
+    axes = np.empty((*np.shape(sv), 3, 3))
+    axes[..., 0, 0], axes[..., 1, 0], axes[..., 2, 0] = a, b, c
+    axes[..., 0, 1], axes[..., 1, 1], axes[..., 2, 1] = d, e, 0.0
+    axes[..., 0, 2], axes[..., 1, 2], axes[..., 2, 2] = -c * e, c * d, a * e - b * d
+    return axes
 
 
 @dataclass(frozen=True)
