@@ -27,13 +27,17 @@ multiblade transform (``rotorelastic.rotor.hub_loads``). So the inflow is update
 the rotor's actual thrust, and at convergence the blade response, the inflow and the
 vehicle are in equilibrium together. Newton's Jacobian dR/dx is by forward differences
 whose columns take the linear blade response: one Newton step of the time-FE equations
-from the kept solution on its own Jacobian (``response.timefe.newton_step``), which is the
-perturbed response to second order in the step, for one evaluation of the modal loads
-instead of a converged response; later steps update it by Broyden's rank-one formula and
-recompute it only when the residual grows. At mu = 0.35 this takes 11 blade responses
-and 8 linear ones where forward differences of converged responses took 24 responses,
-with every damping of the trimmed rotor the same to 2e-9 (the trim tolerance, 1e-9, sets
-that floor: at 1e-7 the dampings carried up to 2e-7 of it). Steps are limited
+from the kept solution (``response.timefe.newton_step``) on the time-FE Jacobian the
+response kept (factorized at or near that solution, within its last Newton iterations:
+the columns are the perturbed response to first order, Broyden corrects the rest), for
+one evaluation of the modal loads instead of a converged response; later steps update it
+by Broyden's rank-one formula and recompute it only when the residual grows. The
+responses of the steps are solved inexactly far from the trim (``response_forcing``) and
+start from the kept one moved along the columns' linear responses. At mu = 0.35 this
+takes 11 blade responses and 8 linear ones where forward differences of converged
+responses took 24 responses, with every damping of the trimmed rotor the same to 2e-9
+(the trim tolerance, 1e-9, sets that floor: at 1e-7 the dampings carried up to 2e-7 of
+it). Steps are limited
 (``max_step``) so that a far guess does not throw the blade into reversed flow everywhere.
 
 In the wind-tunnel trim the inflow is built with the target thrust (exact at
@@ -313,7 +317,6 @@ class _Problem:
         self.factor: Any = None
         self.count = 0
         self.linear_count = 0
-        self.factor_exact = False  # time-FE Jacobian factorized at the kept solution
 
     @property
     def moments(self) -> bool:
@@ -345,8 +348,7 @@ class _Problem:
             inflow = self.s.inflow.distribution(ct, mu, tilt)
         return Flight(mu, tilt, inflow)
 
-    def __call__(self, x: NDArray, keep: bool = True,
-                 exact_jacobian: bool = False, tol: float | None = None) -> _Evaluation:
+    def __call__(self, x: NDArray, keep: bool = True, tol: float | None = None) -> _Evaluation:
         s, rotor = self.s, self.rotor
         controls = Controls(float(x[0]), float(x[1]), float(x[2]))
         if abs(controls.collective) > s.max_collective:
@@ -361,7 +363,6 @@ class _Problem:
             resp = blade_response(rotor, controls, flight, s.mesh, initial=initial,
                                   factorization=self.factor,
                                   tol=s.response_tol if tol is None else max(tol, s.response_tol),
-                                  final_jacobian=self.nodal is None or exact_jacobian,
                                   correction=None if self.correction is None
                                   else self.correction.modal)
         except SolutionError as exc:
@@ -371,7 +372,6 @@ class _Problem:
             self.nodal = resp.solution.nodal
             self.x_nodal = np.array(x, dtype=float)
             self.factor = resp.solution.factorization
-            self.factor_exact = self.nodal is not None and (exact_jacobian or self.count == 1)
         elif resp.solution.factorization is not None:
             self.factor = resp.solution.factorization
         ev = self._evaluation(x, resp)
@@ -580,13 +580,11 @@ def trim(
 
     def jacobian(ev: _Evaluation, xv: NDArray) -> NDArray:
         # Forward differences of the trim residual, each column from the linear blade
-        # response (one Newton step from the kept solution on its own time-FE Jacobian),
+        # response (one Newton step from the kept solution on the kept time-FE Jacobian),
         # differenced against the same step from the unperturbed variables so that the
         # solution's own residual cancels.
         # The columns' linear responses are kept too (d nodal / dx): the next blade
         # responses start from the kept one moved along them, a first-order prediction.
-        if not problem.factor_exact:  # the kept solution again, with its own Jacobian
-            problem(xv, exact_jacobian=True)
         ref = problem.linear(xv)
         base, nodal = ref.residual, ref.response.solution.nodal
         n = len(xv)
