@@ -954,14 +954,12 @@ def hub_loads(rotor: RotorModel, root: RootLoads, hub_offset: float | None = Non
     blade's hub length.
     """
     e = rotor.beam.blade.hub_length / rotor.beam.blade.radius if hub_offset is None else hub_offset
-    forces, moments = [], []
-    for psi, f, m in zip(root.psi, root.force, root.moment, strict=True):
-        t = rotating_to_hub(float(psi))
-        arm = np.array([e, 0.0, 0.0])
-        forces.append(t @ f)
-        moments.append(t @ (m + np.cross(arm, f)))
-    force = rotor.blades * np.mean(forces, axis=0)
-    moment = rotor.blades * np.mean(moments, axis=0)
+    f, m = np.asarray(root.force, float), np.asarray(root.moment, float)
+    # the moment about the hub centre: plus (e, 0, 0) x f
+    m = m + np.stack([np.zeros(len(f)), -e * f[:, 2], e * f[:, 1]], axis=-1)
+    t = np.stack([rotating_to_hub(float(psi)) for psi in root.psi])  # (nq, 3, 3)
+    force = rotor.blades * np.mean(np.matmul(t, f[:, :, None])[..., 0], axis=0)
+    moment = rotor.blades * np.mean(np.matmul(t, m[:, :, None])[..., 0], axis=0)
     norm = _hub_norm(rotor)
     return HubLoads(force, moment, np.concatenate([force / norm, moment / norm]))
 
