@@ -102,6 +102,7 @@ from rotorelastic.stability.unsteady import (
     STATE_SCALE,
     UnsteadyEquilibrium,
     linearize_unsteady,
+    state_samples,
     unsteady_equilibrium,
 )
 
@@ -532,13 +533,7 @@ def unsteady_channels(
     in each aerodynamic state and in each inflow shape; separated-flow states, where the
     equilibrium has them, frozen as in ``stability.unsteady.linearize_unsteady``.
     """
-    grid = equilibrium.psi.size
-    if samples < 2 or grid % samples:
-        raise InputError("samples", samples, f"a divisor of the state grid ({grid})")
-    sel = np.arange(samples) * (grid // samples)
-    psi = equilibrium.psi[sel]
-    r, rd = equilibrium.response.evaluate(psi)
-    x = np.asarray(equilibrium.states[sel], dtype=float)
+    sel, psi, r, rd, x = state_samples(equilibrium, samples)
     nq, n = r.shape
     xshape = x.shape[1:]
     na = int(np.prod(xshape))

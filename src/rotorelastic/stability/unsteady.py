@@ -359,6 +359,18 @@ def unsteady_first_order(mass, k, c, g_x, b_r, b_rd, poles,
     return a
 
 
+def state_samples(equilibrium: UnsteadyEquilibrium, samples: int):
+    """(indices into the state grid, psi, r, r', states) at ``samples`` equally spaced
+    azimuths of the equilibrium's state grid; ``samples`` must divide the grid."""
+    grid = equilibrium.psi.size
+    if samples < 2 or grid % samples:
+        raise InputError("samples", samples, f"a divisor of the state grid ({grid})")
+    sel = np.arange(samples) * (grid // samples)
+    psi = equilibrium.psi[sel]
+    r, rd = equilibrium.response.evaluate(psi)
+    return sel, psi, r, rd, np.asarray(equilibrium.states[sel], dtype=float)
+
+
 def linearize_unsteady(rotor: RotorModel, aero: UnsteadyAero,
                        equilibrium: UnsteadyEquilibrium,
                        samples: int = 72) -> PeriodicLinearSystem:
@@ -366,13 +378,7 @@ def linearize_unsteady(rotor: RotorModel, aero: UnsteadyAero,
 
     ``samples`` must divide ``aero.grid`` (the states are known on that grid).
     """
-    grid = equilibrium.psi.size
-    if samples < 2 or grid % samples:
-        raise InputError("samples", samples, f"a divisor of the state grid ({grid})")
-    sel = np.arange(samples) * (grid // samples)
-    psi = equilibrium.psi[sel]
-    r, rd = equilibrium.response.evaluate(psi)
-    x = equilibrium.states[sel]
+    sel, psi, r, rd, x = state_samples(equilibrium, samples)
     stall = None if equilibrium.stall is None else equilibrium.stall.take(sel)
     if aero.stall is not None and stall is None:
         raise InputError("equilibrium.stall", None,
@@ -566,6 +572,7 @@ __all__ = [
     "dynamic_stall_trim",
     "linearize_unsteady",
     "load_correction",
+    "state_samples",
     "unsteady_equilibrium",
     "unsteady_first_order",
     "unsteady_jacobian",

@@ -351,9 +351,8 @@ def _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady: SteadyI
     the stability about it (multiblade with dynamic inflow); in hover a thrust trim at
     zero tilt."""
     from rotorelastic.config.vehicle import build_vehicle
-    from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO, trimmed_equilibrium
+    from rotorelastic.stability.trimmed import trimmed_equilibrium
     from rotorelastic.study.analyses import stability_rotor
-    from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
     from rotorelastic.trim.finite_state import trim_with_inflow
 
     if case.vehicle is None:
@@ -366,11 +365,7 @@ def _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady: SteadyI
         reference: StabilityResult | None = None
         for m in mu:
             start = time.perf_counter()
-            hover = float(m) < HOVER_ADVANCE_RATIO
-            target = WindTunnelTrim(float(cts), 0.0) if hover else PropulsiveTrim(vehicle,
-                                                                                   float(cts))
-            size = 3 if hover else 7
-            guess = initial if initial is not None and len(initial) == size else None
+            target, guess = _free_flight(vehicle, float(m), float(cts), initial)
             tr = trim_with_inflow(rotor, float(m), target, steady, harmonics=coupled.harmonics,
                                   initial=guess)
             res = coupled.analyse(rotor, trimmed_equilibrium(tr), method, reference)
@@ -390,10 +385,9 @@ def _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady: Steady
     stall's if chosen), then the unsteady stability point about it; in hover a thrust
     trim at zero tilt."""
     from rotorelastic.config.vehicle import build_vehicle
-    from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO, trimmed_equilibrium
+    from rotorelastic.stability.trimmed import trimmed_equilibrium
     from rotorelastic.stability.unsteady import unsteady_trim
     from rotorelastic.study.analyses import stability_rotor
-    from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
 
     if case.vehicle is None:
         raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
@@ -405,12 +399,7 @@ def _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady: Steady
         reference, initial = None, None
         for m in mu:
             start = time.perf_counter()
-            hover = float(m) < HOVER_ADVANCE_RATIO
-            target = WindTunnelTrim(float(cts), 0.0) if hover else PropulsiveTrim(vehicle,
-                                                                                   float(cts))
-            size = 3 if hover else 7
-            guess: np.ndarray | None = (initial if initial is not None and len(initial) == size
-                                        else None)
+            target, guess = _free_flight(vehicle, float(m), float(cts), initial)
             ut = unsteady_trim(rotor, lb, float(m), target, _settings(steady), initial=guess)
             tr = ut.solution
             res = coupled.analyse(rotor, trimmed_equilibrium(tr), method, reference, aero=lb)
@@ -420,6 +409,18 @@ def _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady: Steady
             _done(points[-1], start)
             tick()
     return points
+
+
+def _free_flight(vehicle, mu: float, ct_sigma: float, initial: np.ndarray | None):
+    """The propulsive target (in hover a thrust trim at zero tilt, the hover limit) and
+    the previous point's trim variables where they fit its layout."""
+    from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO
+    from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
+
+    hover = mu < HOVER_ADVANCE_RATIO
+    target = WindTunnelTrim(ct_sigma, 0.0) if hover else PropulsiveTrim(vehicle, ct_sigma)
+    size = 3 if hover else 7
+    return target, (initial if initial is not None and len(initial) == size else None)
 
 
 def _done(point: StabilityPoint, start: float) -> None:
