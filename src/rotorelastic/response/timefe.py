@@ -22,6 +22,7 @@ B. Panda, I. Chopra, "Dynamics of composite rotor blades in forward flight", Ver
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -157,7 +158,10 @@ class _Discretization:
     npp: int
 
 
+@functools.lru_cache(maxsize=16)
 def _discretize(mesh: TimeMesh) -> _Discretization:
+    """The Gauss points and bases of a mesh (kept per mesh: a trim asks for the same one in
+    every response and Newton step; the arrays are read, never written)."""
     p, ne, period = mesh.order, mesh.elements, mesh.period
     h = period / ne
     xg, wg = gauss_legendre(p + 2)
@@ -165,7 +169,10 @@ def _discretize(mesh: TimeMesh) -> _Discretization:
     npp = mesh.nodes_per_period
     idx = (np.arange(ne)[:, None] * p + np.arange(p + 1)[None, :]) % npp
     psi = (np.arange(ne)[:, None] * h + h * (xg[None, :] + 1) / 2).ravel()
-    return _Discretization(shape, dshape * 2 / h, wg * h / 2, idx, psi, npp)
+    arrays = (shape, dshape * 2 / h, wg * h / 2, idx, psi)
+    for a in arrays:
+        a.setflags(write=False)
+    return _Discretization(*arrays, npp)
 
 
 def _residual(d: _Discretization, mass: NDArray, force: Force, x: NDArray):
