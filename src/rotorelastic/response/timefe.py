@@ -101,14 +101,7 @@ class PeriodicSolution:
 
     def evaluate(self, psi: NDArray | float) -> tuple[NDArray, NDArray]:
         """q and q' at times ``psi`` (any values; wrapped into one period)."""
-        psi = np.atleast_1d(np.asarray(psi, float))
-        p, ne, period = self.mesh.order, self.mesh.elements, self.mesh.period
-        h = period / ne
-        t = np.mod(psi, period)
-        e = np.minimum((t // h).astype(int), ne - 1)
-        xi = 2 * (t - e * h) / h - 1
-        n, dn = lagrange_basis(lobatto_nodes(p), xi)  # (npts, p+1)
-        idx = (e[:, None] * p + np.arange(p + 1)[None, :]) % (ne * p)
+        n, dn, _, idx, h = _bases_at(self.mesh, _times(psi))
         vals = self.nodal[idx]  # (npts, p+1, n)
         q = np.einsum("ij,ijk->ik", n, vals)
         qd = np.einsum("ij,ijk->ik", dn, vals) * 2 / h
@@ -117,15 +110,45 @@ class PeriodicSolution:
     def evaluate_acceleration(self, psi: NDArray | float) -> NDArray:
         """q'' at times ``psi``: the second derivative of the element polynomial that
         contains each time (one-sided at element ends, where q' jumps)."""
-        psi = np.atleast_1d(np.asarray(psi, float))
-        p, ne, period = self.mesh.order, self.mesh.elements, self.mesh.period
-        h = period / ne
-        t = np.mod(psi, period)
-        e = np.minimum((t // h).astype(int), ne - 1)
-        xi = 2 * (t - e * h) / h - 1
-        d2n = lagrange_second(lobatto_nodes(p), xi)
-        idx = (e[:, None] * p + np.arange(p + 1)[None, :]) % (ne * p)
+        _, _, d2n, idx, h = _bases_at(self.mesh, _times(psi))
         return np.einsum("ij,ijk->ik", d2n, self.nodal[idx]) * (2 / h) ** 2
+
+
+_KEPT_TIMES = 256
+"""Bases at up to this many times are kept (``_bases_at``); longer requests are formed."""
+
+
+def _times(psi: NDArray | float) -> NDArray:
+    return np.atleast_1d(np.asarray(psi, float))
+
+
+def _bases_at(mesh: TimeMesh, psi: NDArray):
+    """The element polynomials' bases N, N', N'' (npts, p+1) at the times ``psi``
+    (wrapped into one period), their nodes (npts, p+1) and the element length; kept per
+    mesh and times for short requests (a trim evaluates its responses at the same azimuths
+    again and again), read-only."""
+    if psi.size <= _KEPT_TIMES:
+        return _kept_bases(mesh, tuple(psi.ravel().tolist()))
+    return _formed_bases(mesh, psi)
+
+
+@functools.lru_cache(maxsize=64)
+def _kept_bases(mesh: TimeMesh, times: tuple[float, ...]):
+    return _formed_bases(mesh, np.array(times))
+
+
+def _formed_bases(mesh: TimeMesh, psi: NDArray):
+    p, ne, period = mesh.order, mesh.elements, mesh.period
+    h = period / ne
+    t = np.mod(psi, period)
+    e = np.minimum((t // h).astype(int), ne - 1)
+    xi = 2 * (t - e * h) / h - 1
+    n, dn = lagrange_basis(lobatto_nodes(p), xi)
+    d2n = lagrange_second(lobatto_nodes(p), xi)
+    idx = (e[:, None] * p + np.arange(p + 1)[None, :]) % (ne * p)
+    for a in (n, dn, d2n, idx):
+        a.setflags(write=False)
+    return n, dn, d2n, idx, h
 
 
 def _central_jacobian(force: Force, eps: float = 1e-7) -> ForceJacobian:
