@@ -14,7 +14,10 @@ import pytest
 
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.numerics import gauss_legendre
+from rotorelastic.response.timefe import TimeMesh
 from rotorelastic.rotor import expand, modal_force
+from rotorelastic.rotor.jacobian import tangent_jacobian
 from rotorelastic.stability.multiblade import dynamic_inflow_stability
 from rotorelastic.stability.trimmed import trimmed_equilibrium, trimmed_stability
 from rotorelastic.stability.unsteady import unsteady_equilibrium, unsteady_option, unsteady_trim
@@ -54,6 +57,21 @@ def test_axial_solve_24_azimuths(benchmark, model):
     psi, r, rd = _state(point)
     state = benchmark(expand, rotor, point.trim.controls, psi, r, rd)
     assert np.all(np.isfinite(state.q))
+
+
+def test_tangent_jacobian_36_instants(benchmark, model):
+    """(dg/dr, dg/dr') at the 36 Gauss instants of the time FE (structural tangents with the
+    axial condensation, aerodynamic differences in 16 directions): a response's Newton
+    refresh and, at 72 azimuths, the linearization."""
+    rotor, _, point = model
+    mesh = TimeMesh()
+    xg, _ = gauss_legendre(mesh.order + 2)
+    h = mesh.period / mesh.elements
+    psi = (np.arange(mesh.elements)[:, None] * h + h * (xg[None, :] + 1) / 2).ravel()
+    r, rd = point.equilibrium.response.evaluate(psi)
+    jac = tangent_jacobian(rotor, point.trim.controls, point.trim.flight)
+    k, c = benchmark(jac, psi, r, rd)
+    assert np.all(np.isfinite(k)) and np.all(np.isfinite(c))
 
 
 def test_propulsive_trim_mu035(benchmark, model):
