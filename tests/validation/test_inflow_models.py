@@ -50,6 +50,7 @@ from rotorelastic.rotor.model import TipLoss
 from rotorelastic.section import ShearModel
 from rotorelastic.study.analyses import stability_rotor
 from rotorelastic.trim import PropulsiveTrim, TrimSettings, WindTunnelTrim, trim
+from rotorelastic.trim.finite_state import trim_with_inflow
 
 CT_SIGMA = 0.08
 
@@ -80,7 +81,7 @@ def test_hover_mean_inflow_is_glauert_momentum(ct):
 @pytest.mark.slow
 def test_hover_trims_agree(rotor):
     sols = {m: trim(rotor, 0.0, WindTunnelTrim(CT_SIGMA), TrimSettings(inflow=m.model()))
-            for m in SteadyInflow}
+            for m in SteadyInflow if m is not SteadyInflow.PETERS_HE}
     base = sols[SteadyInflow.DREES]
     # Drees in hover has no gradients: the uniform trim is the same computation
     uni = sols[SteadyInflow.UNIFORM]
@@ -140,9 +141,9 @@ def test_drees_and_pitt_peters_gradients(mu, drees, pitt_peters):
 @pytest.fixture(scope="module", params=[0.2, 0.35])
 def trims(request, rotor, case):
     vehicle = build_vehicle(case)
+    # Peters–He's steady inflow is an iteration of trims (trim.finite_state, 15 states)
     return request.param, {
-        m: trim(rotor, request.param, PropulsiveTrim(vehicle, CT_SIGMA),
-                TrimSettings(inflow=m.model()))
+        m: trim_with_inflow(rotor, request.param, PropulsiveTrim(vehicle, CT_SIGMA), m)
         for m in SteadyInflow
     }
 

@@ -420,9 +420,9 @@ class BladeModel:
             per_dof = np.concatenate([per_dof, self.point_fields(eye)], axis=1)
         ax = self.axial_dofs
         other = np.setdiff1d(np.arange(self.n_dof), ax)
-        k = [FIELDS.index(name) for name in AXIAL_FIELDS]
-        rest = [i for i in range(nf) if i not in k]
-        assert k == list(range(len(AXIAL_FIELDS)))
+        k = np.array([FIELDS.index(name) for name in AXIAL_FIELDS])
+        rest = np.array([i for i in range(nf) if i not in k])
+        assert k.tolist() == list(range(len(AXIAL_FIELDS)))
         assert not np.any(per_dof[np.ix_(ax, np.arange(per_dof.shape[1]), rest)])
         assert not np.any(per_dof[np.ix_(other, np.arange(per_dof.shape[1]), k)])
         return np.ascontiguousarray(per_dof[ax][:, :, k].reshape(len(ax), -1))

@@ -574,10 +574,11 @@ def expand(
     # q(psi + h) = q + h q' + h^2 q'' / 2 (and the control pitch likewise), differenced
     # centrally for the axial rates and accelerations (the force summation needs the
     # radial acceleration of the bending foreshortening).
-    q, qd, qdd = axial_motion(rotor.beam, q, qd, qdd, factor=rotor.axial_lu, pitch=pitch,
-                              pitch_rate=dp,
-                              pitch_acceleration=controls.pitch_acceleration(psi), step=1e-3)
-    return BladeState(psi, q, qd, qdd, pitch)
+    q, qd, moved = axial_motion(rotor.beam, q, qd, qdd, factor=rotor.axial_lu, pitch=pitch,
+                                pitch_rate=dp,
+                                pitch_acceleration=controls.pitch_acceleration(psi), step=1e-3)
+    assert moved is not None  # accelerations given, accelerations returned
+    return BladeState(psi, q, qd, moved, pitch)
 
 
 # ---------------------------------------------------------------------------------------
