@@ -148,13 +148,14 @@ def test_floquet_sensitivity_matches_recomputed_eigenvalues(point, parameter):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason=(
-    "EA (K[0,0]) moves the condensed axial DOF directly, where the linearization's "
-    "chord iteration (tol 1e-12) and axial-rate difference (1e-6) scatter: the lag 1 "
-    "derivative, -1.04e-4 /rev normalized, varies by 5e-4 of itself between steps "
-    "(3e-3: -1.0400e-4, 1e-3: -1.0392e-4): above 1e-4 relative, within 1e-7 /rev"))
 def test_extension_stiffness_sensitivity_relative_only(point):
-    """EA to 1e-4 relative without the noise floor (it is met with the floor above)."""
+    """EA to 1e-4 relative without the noise floor (it is met with the floor above).
+
+    It missed (a scatter of 5e-4 of the lag 1 derivative between difference steps) while
+    the condensed axial rates were the difference of two converged axial solves (chord
+    tolerance 1e-12 over a step of 1e-6); with the axial motion taken in one exact chord
+    step (the axial rows are linear in the axial DOF, ``beam.model.axial_motion``) it
+    holds."""
     rotor, _, pt = point
     parameter = StiffnessEntry(0, 0)
     sens = point_sensitivity(rotor, pt, [parameter])

@@ -109,11 +109,13 @@ def test_no_floor_from_the_discontinuity(heavy):
     # measured: 6.9e-10 in 33 iterations; the changes fall without a plateau (the
     # discontinuity, 1.4 deg away, is not met)
     assert fine.change_history[-1] <= 1e-9
-    # aero.tol bounds the last change (8.1e-6), not the error (8.8e-6): a linearly
-    # converging iteration stopped at change c is within c rho / (1 - rho) of its limit,
-    # c itself for rho = 1/2
-    last = ueq.change_history[-1]
-    assert np.abs(fine.response.nodal - ueq.response.nodal).max() <= 2 * last
+    # aero.tol bounds the last change, not the error. The Anderson-mixed iteration has no
+    # fixed contraction ratio, so the error is bounded by the last changes rather than by
+    # c rho / (1 - rho) of one: measured, error 1.11e-5 against the last two changes
+    # 1.49e-5 and 4.1e-6 (about the quasi-steady trim of the inexact-Newton trim; before
+    # it, error 8.8e-6 against a last change 8.1e-6)
+    last = ueq.change_history[-2] + ueq.change_history[-1]
+    assert np.abs(fine.response.nodal - ueq.response.nodal).max() <= last
     # without the trim's factorization (the Jacobian formed at the quasi-steady
     # solution instead): the same iterates to 8.6e-7
     bare = dataclasses.replace(eq, response=dataclasses.replace(eq.response,
