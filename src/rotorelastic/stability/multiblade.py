@@ -326,7 +326,6 @@ class MultibladeResult(StabilityResult):
                      if lab.startswith(blade_mode + " ") and "#" not in lab)
 
 
-
 def quasi_steady_inflow(mb: MultibladeSystem) -> MultibladeSystem:
     """The system with the inflow following the blades instantly (no apparent mass).
 
