@@ -4,6 +4,8 @@
   derivative at points; :func:`lagrange_second`, their second derivative.
 * :func:`gauss_legendre`: Gauss–Legendre points and weights on an interval.
 * :func:`lobatto_nodes`: Gauss–Lobatto–Legendre nodes on [-1, 1].
+* :func:`anderson`: Anderson mixing of a fixed-point iteration (the solvers' load and
+  inflow corrections).
 """
 
 from __future__ import annotations
@@ -57,3 +59,19 @@ def lobatto_nodes(p: int) -> FloatArray:
         return np.array([-1.0, 1.0])
     inner = np.polynomial.legendre.Legendre.basis(p).deriv().roots()
     return np.concatenate([[-1.0], np.sort(inner.real), [1.0]])
+
+
+def anderson(inputs: list[NDArray], outputs: list[NDArray]) -> NDArray:
+    """Anderson mixing of a fixed-point iteration x -> F(x) (Walker & Ni 2011, type II).
+
+    With residuals f_i = F(x_i) - x_i, the next iterate is F(x_k) - dG gamma, gamma the
+    least-squares fit of f_k by the differences df of the stored residuals; plain
+    iteration with one pair.
+    """
+    f = [o - i for i, o in zip(inputs, outputs, strict=True)]
+    if len(f) < 2:
+        return outputs[-1]
+    df = np.stack([f[j + 1] - f[j] for j in range(len(f) - 1)], axis=1)
+    dg = np.stack([outputs[j + 1] - outputs[j] for j in range(len(f) - 1)], axis=1)
+    gamma = np.linalg.lstsq(df, f[-1], rcond=None)[0]
+    return outputs[-1] - dg @ gamma

@@ -143,6 +143,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from rotorelastic.errors import InputError, SolutionError
+from rotorelastic.numerics import gauss_legendre
 
 MAX_HARMONICS = 16
 """Highest harmonic (and highest radial index less one) that the Peters–He matrices are
@@ -842,9 +843,7 @@ def peters_he_steady(
     return PetersHeInflow(states, lc @ (0.5 * tc / v[:nc]), ls @ (0.5 * ts / v[nc:]), flow)
 
 
-_GAUSS_R, _GAUSS_W = np.polynomial.legendre.leggauss(24)
-_DISK_R = 0.5 * (_GAUSS_R + 1.0)  # Gauss-Legendre on [0, 1], exact to degree 47
-_DISK_W = 0.5 * _GAUSS_W
+_DISK_R, _DISK_W = gauss_legendre(24, 0.0, 1.0)  # exact to degree 47
 
 
 def _radial_moment(inflow: PetersHeInflow, harmonic: int, sine: bool, power: int) -> float:

@@ -39,6 +39,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from rotorelastic.aero import SectionLoads
 from rotorelastic.beam.model import generalized_load
 from rotorelastic.errors import InputError
 from rotorelastic.inflow.drees import InducedInflow
@@ -211,6 +212,21 @@ class ShiftedInflow:
         return np.asarray(base + self.shift, dtype=float)
 
 
+def shape_values(rotor: RotorModel, shapes: tuple[Shape, ...]) -> FloatArray:
+    """The radial shapes at the rotor's Gauss points, (n_shapes, n_elements, n_gauss)."""
+    r = rotor.stations
+    return np.stack([np.broadcast_to(s(r), r.shape) for s in shapes])
+
+
+def normal_force(rotor: RotorModel, section: SectionLoads) -> FloatArray:
+    """F dr at the Gauss points (..., n_elements, n_gauss): the aerodynamic force normal to
+    the disk (hub-rotating Z, positive up) times the quadrature weight, zero in the root
+    cut-out; summed with a shape it is the load integral int F f dr."""
+    weight = rotor.aero_weight
+    assert weight is not None  # set in RotorModel.__post_init__
+    return section.force_rotating[..., 2] * weight * rotor.beam.weights
+
+
 @dataclass(frozen=True)
 class InflowChannels:
     """One blade's linear couplings to an inflow, at sampled azimuths (per rev units).
@@ -269,9 +285,8 @@ def inflow_linearization(
     nq, n = coords.shape
     nf = len(shapes)
     model = rotor.beam
-    x = model.geometry[:, 0].reshape(model.weights.shape)
-    radius = model.blade.hub_length / model.blade.radius + x
-    f = np.stack([np.broadcast_to(s(radius), radius.shape) for s in shapes])  # (nf, ne, ng)
+    radius = rotor.stations
+    f = shape_values(rotor, shapes)
     dq, dqd = modal_directions(g_q, e_d, w_q)
     nd = dq.shape[-1]
     dq = np.concatenate([dq, np.zeros((nq, nf, nd))], axis=1)
@@ -286,10 +301,7 @@ def inflow_linearization(
                                    flight_of_batch=batch_flight)
     modal = generalized_load(model, loads.field_loads) @ rotor.basis
     d_modal = (modal[nq:].reshape(nq, n_dir, n) - modal[:nq, None, :]) / step
-    weight = rotor.aero_weight
-    assert weight is not None  # set in RotorModel.__post_init__
-    fz = loads.section.force_rotating[..., 2] * weight * model.weights
-    integrals = np.einsum("peg,keg->pk", fz, f)
+    integrals = np.einsum("peg,keg->pk", normal_force(rotor, loads.section), f)
     d_int = (integrals[nq:].reshape(nq, n_dir, nf) - integrals[:nq, None, :]) / step
     # g = internal - aerodynamic modal load
     k = k_s - np.transpose(d_modal[:, :n], (0, 2, 1))
@@ -310,5 +322,7 @@ __all__ = [
     "ShiftedInflow",
     "inflow_coupling",
     "inflow_linearization",
+    "normal_force",
+    "shape_values",
     "steady_mass_flow",
 ]

@@ -81,6 +81,8 @@ from rotorelastic.rotor.inflow import (
     ShiftedInflow,
     inflow_coupling,
     inflow_linearization,
+    normal_force,
+    shape_values,
     steady_mass_flow,
 )
 from rotorelastic.rotor.jacobian import modal_directions, structural_tangents
@@ -537,10 +539,8 @@ def unsteady_channels(
     xshape = x.shape[1:]
     na = int(np.prod(xshape))
     nf = len(shapes)
-    model = rotor.beam
-    radius = model.blade.hub_length / model.blade.radius + model.geometry[:, 0].reshape(
-        model.weights.shape)
-    f = np.stack([np.broadcast_to(s(radius), radius.shape) for s in shapes])
+    radius = rotor.stations
+    f = shape_values(rotor, shapes)
     n_dir = 1 + 2 * n + na + nf
     # physical directions of dr, dr' (the tangent linearization's: the axial DOF follow
     # their linearized condensation); the states and inflow directions move nothing
@@ -564,10 +564,8 @@ def unsteady_channels(
                        np.zeros((nq * n_dir, nd)), np.repeat(state.pitch, n_dir))
     ev = evaluate_state(rotor, aero, equilibrium.controls, flight, batch,
                         xx.reshape(nq * n_dir, *xshape), structure=False, stall=stall)
-    weight = rotor.aero_weight
-    assert weight is not None  # set in RotorModel.__post_init__
-    fz = ev.sections.force_rotating[..., 2] * weight * model.weights
-    integrals = np.einsum("peg,keg->pk", fz, f).reshape(nq, n_dir, nf)
+    integrals = np.einsum("peg,keg->pk", normal_force(rotor, ev.sections),
+                          f).reshape(nq, n_dir, nf)
     residual = ev.residual.reshape(nq, n_dir, n)
     rate = ev.state_rate.reshape(nq, n_dir, na)
 

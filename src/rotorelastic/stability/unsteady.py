@@ -96,6 +96,7 @@ from numpy.typing import NDArray
 from rotorelastic.aero import LeishmanBeddoes
 from rotorelastic.aero.dynamic_stall import StallConstants, StallHistory
 from rotorelastic.errors import InputError, SolutionError
+from rotorelastic.numerics import anderson
 from rotorelastic.response.blade import corrected_force
 from rotorelastic.response.timefe import (
     PeriodicSolution,
@@ -206,22 +207,6 @@ def _states_for(rotor, aero, controls, flight, psi, sol):
     return ev.states, ev
 
 
-def _anderson(inputs: list[NDArray], outputs: list[NDArray]) -> NDArray:
-    """Anderson mixing of a fixed-point iteration x -> F(x) (Walker & Ni 2011, type II).
-
-    With residuals f_i = F(x_i) - x_i, the next iterate is F(x_k) - dG gamma, gamma the
-    least-squares fit of f_k by the differences df of the stored residuals; plain
-    iteration with one pair.
-    """
-    f = [o - i for i, o in zip(inputs, outputs, strict=True)]
-    if len(f) < 2:
-        return outputs[-1]
-    df = np.stack([f[j + 1] - f[j] for j in range(len(f) - 1)], axis=1)
-    dg = np.stack([outputs[j + 1] - outputs[j] for j in range(len(f) - 1)], axis=1)
-    gamma = np.linalg.lstsq(df, f[-1], rcond=None)[0]
-    return outputs[-1] - dg @ gamma
-
-
 def unsteady_equilibrium(
     rotor: RotorModel,
     aero: UnsteadyAero,
@@ -279,7 +264,7 @@ def unsteady_equilibrium(
                                        quasi_steady, final.stall)
         inputs.append(x.ravel())
         outputs.append(new.ravel())
-        x = _anderson(inputs[-aero.anderson - 1:],
+        x = anderson(inputs[-aero.anderson - 1:],
                       outputs[-aero.anderson - 1:]).reshape(new.shape)
     raise SolutionError(f"unsteady load-correction iteration did not converge "
                         f"(last change {history[-1]:.3g})", tuple(history))
@@ -489,7 +474,7 @@ def unsteady_trim(
         inputs.append(values)
         outputs.append(_correction_values(rotor, aero, sol.controls, sol.flight,
                                           sol.response.solution))
-        values = _anderson(inputs[-aero.anderson - 1:], outputs[-aero.anderson - 1:])
+        values = anderson(inputs[-aero.anderson - 1:], outputs[-aero.anderson - 1:])
     raise SolutionError(f"unsteady trim did not settle (last change {history[-1]:.3g})",
                         tuple(history))
 

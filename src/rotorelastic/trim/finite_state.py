@@ -38,7 +38,9 @@ from rotorelastic.inflow.dynamic import (
     peters_he_states,
     peters_he_steady_state,
 )
+from rotorelastic.numerics import anderson
 from rotorelastic.rotor import RotorModel, aero_loads, expand
+from rotorelastic.rotor.inflow import normal_force
 from rotorelastic.trim.solver import PropulsiveTrim, TrimSettings, TrimSolution, WindTunnelTrim
 from rotorelastic.trim.solver import trim as trim_rotor
 
@@ -66,12 +68,8 @@ def generalized_loads(rotor: RotorModel, solution: TrimSolution, states: PetersH
     r, rd = resp.solution.evaluate(psi)
     state = expand(rotor, resp.controls, psi, r, rd)
     loads = aero_loads(rotor, resp.controls, resp.flight, state)
-    model = rotor.beam
-    weight = rotor.aero_weight
-    assert weight is not None  # set in RotorModel.__post_init__
-    fz = loads.section.force_rotating[..., 2] * weight * model.weights  # (nq, ne, ng)
-    radius = model.blade.hub_length / model.blade.radius + model.geometry[:, 0].reshape(
-        model.weights.shape)
+    fz = normal_force(rotor, loads.section)  # (nq, ne, ng)
+    radius = rotor.stations
     scale = rotor.blades / (math.pi * rotor.air_density)
 
     def tau(m: int, j: int, trig) -> float:
@@ -103,17 +101,6 @@ class FiniteStateTrim:
     inflow: PetersHeInflow
     iterations: int
     change_history: tuple[float, ...]
-
-
-def _mixed(inputs: list[FloatArray], outputs: list[FloatArray]) -> FloatArray:
-    """Anderson mixing of a fixed-point iteration x -> g(x) (least-squares residual)."""
-    res = [g - x for x, g in zip(inputs, outputs, strict=True)]
-    if len(res) < 2:
-        return outputs[-1]
-    d_res = np.stack([res[i + 1] - res[i] for i in range(len(res) - 1)], axis=1)
-    d_out = np.stack([outputs[i + 1] - outputs[i] for i in range(len(res) - 1)], axis=1)
-    gamma, *_ = np.linalg.lstsq(d_res, res[-1], rcond=None)
-    return outputs[-1] - d_out @ gamma
 
 
 def peters_he_trim(
@@ -173,7 +160,7 @@ def peters_he_trim(
                 return FiniteStateTrim(solution, inflow, it - 1, tuple(history))
             inputs.append(x)
             outputs.append(new)
-            new = _mixed(inputs[-4:], outputs[-4:])
+            new = anderson(inputs[-4:], outputs[-4:])
         x = new
         nc = len(states.cosine)
         held_inflow = PetersHeInflow(states, x[:nc], x[nc:], inflow.flow)
