@@ -218,6 +218,17 @@ class SectionKinematics:
     slope_rotation: FloatArray
 
 
+def check_flight(advance_ratio: float, shaft_tilt: float, speed_of_sound: float) -> None:
+    """Raise :class:`InputError` for an advance ratio, shaft tilt or speed of sound that
+    :func:`section_kinematics` cannot take."""
+    if not np.isfinite(advance_ratio) or advance_ratio < 0.0:
+        raise InputError("advance_ratio", advance_ratio, "a finite advance ratio mu >= 0")
+    if not abs(shaft_tilt) < 0.5 * np.pi:
+        raise InputError("shaft_tilt", shaft_tilt, "a shaft tilt between -pi/2 and pi/2 rad")
+    if not speed_of_sound > 0.0:
+        raise InputError("speed_of_sound", speed_of_sound, "a positive speed of sound")
+
+
 def section_kinematics(
     state: SectionState,
     advance_ratio: float,
@@ -250,12 +261,7 @@ def section_kinematics(
     -------
     SectionKinematics
     """
-    if not np.isfinite(advance_ratio) or advance_ratio < 0.0:
-        raise InputError("advance_ratio", advance_ratio, "a finite advance ratio mu >= 0")
-    if not abs(shaft_tilt) < 0.5 * np.pi:
-        raise InputError("shaft_tilt", shaft_tilt, "a shaft tilt between -pi/2 and pi/2 rad")
-    if not speed_of_sound > 0.0:
-        raise InputError("speed_of_sound", speed_of_sound, "a positive speed of sound")
+    check_flight(advance_ratio, shaft_tilt, speed_of_sound)
     om = float(rotor_speed)
     vt = om * float(radius)
     psi = state.psi

@@ -67,7 +67,7 @@ from rotorelastic.frames import undeformed_to_rotating
 
 FloatArray = NDArray[np.float64]
 
-_SPEED_FLOOR = 1e-12
+_SPEED_FLOOR = 1e-12  # rotor._aero_kernel.SPEED_FLOOR likewise
 
 
 @dataclass(frozen=True)
@@ -184,7 +184,9 @@ def _airfoil_forward(
     return cl_f, cd, cm_f
 
 
-def _reversed_slope_factor(airfoil: Airfoil, sign: FloatArray) -> FloatArray:
+def reversed_slope_factor(airfoil: Airfoil, sign: FloatArray) -> FloatArray:
+    """The airfoil's reversed-flow lift-slope factor where ``sign`` < 0 (reversed flow), 1
+    elsewhere."""
     factor = np.asarray(getattr(airfoil, "reversed_lift_factor", 1.0), dtype=float)
     return np.where(sign < 0.0, factor, 1.0)
 
@@ -273,7 +275,7 @@ class QuasiSteady:
             a34 = fw.alpha
         cl_f, cd, cm_f = _airfoil_forward(self.airfoil, a34, fw.mach, fw.sign)
         if self.three_quarter_chord:
-            slope = self.airfoil.lift_slope(fw.mach) * _reversed_slope_factor(self.airfoil, fw.sign)
+            slope = self.airfoil.lift_slope(fw.mach) * reversed_slope_factor(self.airfoil, fw.sign)
             cm_f = cm_f - slope * q / 16.0
         if self.noncirculatory:
             wdot_qc = fw.normal_wash_rate - (fw.elastic_axis - 0.25) * c * fw.pitch_acceleration
@@ -313,7 +315,7 @@ class LeishmanBeddoes:
         return self._channels(fw)
 
     def _channels(self, fw: _Forward) -> AttachedFlowChannels:
-        slope = self.airfoil.lift_slope(fw.mach) * _reversed_slope_factor(self.airfoil, fw.sign)
+        slope = self.airfoil.lift_slope(fw.mach) * reversed_slope_factor(self.airfoil, fw.sign)
         return attached_flow_channels(
             fw.mach,
             fw.speed,

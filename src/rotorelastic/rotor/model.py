@@ -58,6 +58,8 @@ from rotorelastic.aero import (
     section_kinematics,
     virtual_work_loads,
 )
+from rotorelastic.aero.kinematics import check_flight
+from rotorelastic.aero.loads import reversed_slope_factor
 from rotorelastic.beam import Blade, BladeModel, assemble, discretize
 from rotorelastic.beam.derive import FIELDS
 from rotorelastic.beam.model import axial_motion, formed
@@ -66,6 +68,7 @@ from rotorelastic.frames import rotating_to_hub, undeformed_to_rotating
 from rotorelastic.inflow.drees import InducedInflow
 from rotorelastic.inflow.tiploss import prandtl_tip_loss
 from rotorelastic.modes import ModeKind, Modes, rotating_modes, steady_state
+from rotorelastic.rotor import _aero_kernel
 
 _F = {name: i for i, name in enumerate(FIELDS)}
 
@@ -612,6 +615,13 @@ def aero_loads(
     psi = state.psi[:, None, None] * np.ones_like(x)[None]
     tp = undeformed_to_rotating(model.blade.precone)
     origin = (hub + x)[..., None] * tp[:, 0]  # the undeformed axis, (hub + x, 0, 0) turned
+    radius = hub + x
+    induced = flight.induced(radius[None], psi)
+    loops = (_aero_kernel.compiled(nq * x.size) if type(rotor.aero) is QuasiSteady
+             else None)
+    if loops is not None:
+        return _compiled_aero_loads(loops, rotor, controls, flight, state, s, sd, sdd,
+                                    origin, tp, induced)
     position = s[..., :3] + origin
     velocity = sd[..., :3]
     acceleration = None if sdd is None else sdd[..., :3]
@@ -633,8 +643,6 @@ def aero_loads(
         acceleration=acceleration,
         pitch_acceleration=theta_dd,
     )
-    radius = hub + x
-    induced = flight.induced(radius[None], psi)
     kin = section_kinematics(
         sec_state,
         flight.advance_ratio,
@@ -647,6 +655,69 @@ def aero_loads(
         loads = _with_tip_loss(loads, kin, tip_loss_factor(rotor, flight), rotor)
     fl = field_loads(loads, model.blade.precone, shape[:-1], rotor.aero_weight)
     return AeroLoads(fl, loads, kin)
+
+
+def _compiled_aero_loads(loops, rotor: RotorModel, controls: Controls, flight: Flight,
+                         state: BladeState, s: NDArray, sd: NDArray, sdd: NDArray | None,
+                         origin: NDArray, tp: NDArray, induced: NDArray) -> AeroLoads:
+    """:func:`aero_loads` of a :class:`QuasiSteady` model through the compiled point loops
+    of ``rotor._aero_kernel`` (the airfoil read with NumPy between them); the same
+    kinematics, section loads and field loads as the NumPy path to round-off."""
+    kinematics_points, loads_points = loops
+    check_flight(flight.advance_ratio, flight.shaft_tilt, rotor.speed_of_sound)
+    aero = rotor.aero
+    assert isinstance(aero, QuasiSteady)
+    model = rotor.beam
+    batch = s.shape[:-1]
+    n, m = int(np.prod(batch)), model.weights.size
+    chord = np.ascontiguousarray(rotor.section_chord, dtype=float).ravel()
+    xea = np.ascontiguousarray(rotor.section_elastic_axis, dtype=float).ravel()
+    lam = np.ascontiguousarray(np.broadcast_to(
+        flight.advance_ratio * np.tan(flight.shaft_tilt) + induced, batch)).ravel()
+    kin = np.empty((len(_aero_kernel.KINEMATICS), n))
+    rot = np.empty((n, 3, 3))
+    rates = (controls.pitch_rate(state.psi), controls.pitch_acceleration(state.psi))
+    kinematics_points(
+        s.reshape(n, 6), sd.reshape(n, 6), np.zeros((n, 6)) if sdd is None
+        else sdd.reshape(n, 6), np.ascontiguousarray(origin).reshape(m, 3), tp,
+        np.ascontiguousarray(model.geometry[:, 1]), chord, xea, state.psi,
+        np.asarray(state.pitch, dtype=float),
+        *(np.ascontiguousarray(np.broadcast_to(a, state.psi.shape), dtype=float)
+          for a in rates),
+        lam, float(flight.advance_ratio), float(rotor.speed_of_sound),
+        aero.three_quarter_chord, kin, rot)
+    k = {name: kin[i].reshape(batch) for i, name in enumerate(_aero_kernel.KINEMATICS)}
+    sign = np.where(k["u_t"] < 0.0, -1.0, 1.0)
+    cl, cd, cm = aero.airfoil.coefficients(k["lookup"], k["mach"])
+    slope = (aero.airfoil.lift_slope(k["mach"]) * reversed_slope_factor(aero.airfoil, sign)
+             if aero.three_quarter_chord else np.zeros(batch))
+    tip = (tip_loss_factor(rotor, flight) if rotor.tip_loss is TipLoss.PRANDTL
+           else np.ones(model.weights.shape))
+    assert rotor.aero_weight is not None
+
+    def flat(a: NDArray, shape: tuple[int, ...] = batch) -> NDArray:
+        return np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float).ravel()
+
+    out = np.empty((len(_aero_kernel.LOADS), n))
+    f_sec, f_rot = np.empty((n, 3)), np.empty((n, 3))
+    fl = np.zeros((n, len(FIELDS)))
+    stations = model.weights.shape
+    loads_points(kin, rot, flat(cl), flat(cd), flat(cm), flat(slope), chord, xea,
+                 flat(rotor.aero_weight, stations), flat(tip, stations), tp,
+                 float(rotor.air_density), aero.three_quarter_chord, aero.noncirculatory,
+                 _LOAD_SLOTS, out, f_sec, f_rot, fl)
+    o = {name: out[i].reshape(batch) for i, name in enumerate(_aero_kernel.LOADS)}
+    kinematics = SectionKinematics(
+        **{name: k[name] for name in _aero_kernel.KINEMATICS[:13]},
+        reversed_flow=k["u_t"] < 0.0,
+        slope_rotation=rot.reshape(*batch, 3, 3),
+    )
+    section = SectionLoads(**o, force_section=f_sec.reshape(*batch, 3),
+                           force_rotating=f_rot.reshape(*batch, 3))
+    return AeroLoads(fl.reshape(*batch, len(FIELDS)), section, kinematics)
+
+
+_LOAD_SLOTS = np.array([_F[name] for name in ("u", "vb", "vs", "wb", "ws", "phi")])
 
 
 def tip_loss_factor(rotor: RotorModel, flight: Flight) -> NDArray[np.float64]:
