@@ -36,7 +36,7 @@ _KERNELS = (
 )
 
 
-def _body(generated: str, name: str) -> list[str]:
+def _body(generated: str, name: str, inputs: str) -> list[str]:
     match = re.search(rf"\ndef {name}\(.*?\n(?=\n\ndef |\Z)", generated, re.S)
     if match is None:
         raise ValueError(f"the generated module has no {name}")
@@ -49,8 +49,13 @@ def _body(generated: str, name: str) -> list[str]:
         if re.match(r"\w+ = np\.zeros\(", stripped):
             continue  # the outputs come preallocated (zeros)
         stripped = re.sub(r"^(strain|kinetic) = zero \+ \((.*)\)$", r"\1[p] = \2", stripped)
+        stripped = re.sub(rf"\b({'|'.join(_names(inputs))})\[\.\.\., ", r"\1[i_\1, ", stripped)
         lines.append("        " + stripped.replace("[..., ", "[p, "))
     return lines
+
+
+def _names(inputs: str) -> list[str]:
+    return [x.strip() for x in inputs.split(",")]
 
 
 def kernel_source(generated: str) -> str:
@@ -68,10 +73,14 @@ def kernel_source(generated: str) -> str:
             "",
             "",
             f"def {kernel}({inputs}, {outputs}):",
-            f'    """``{name}`` at points p of 2-D inputs (points, entries), into zeroed',
-            '    outputs."""',
-            "    for p in range(f.shape[0]):",
-            *_body(generated, name),
+            f'    """``{name}`` at points p of 2-D inputs (rows, entries), into zeroed',
+            '    outputs (points, ...); an input of fewer rows is tiled (row p % rows)."""',
+            *(f"    i_{x} = 0" for x in _names(inputs)),
+            "    for p in range(e.shape[0]):",
+            *_body(generated, name, inputs),
+            *(line for x in _names(inputs) for line in (
+                f"        i_{x} += 1", f"        if i_{x} == {x}.shape[0]:",
+                f"            i_{x} = 0")),
         ]
     return "\n".join(out) + "\n"
 
@@ -116,8 +125,14 @@ def _count(shape: tuple[int, ...]) -> int:
 
 
 def _flat(shape: tuple[int, ...], a: NDArray) -> NDArray:
+    """A kernel input (rows, entries) for the batch ``shape``: the rows of ``a`` itself
+    where it has one row or its batch axes are the trailing ones of ``shape`` (the kernels
+    tile them: point p reads row p % rows), else ``a`` broadcast to the whole batch."""
     a = np.asarray(a, dtype=float)
-    if a.shape[:-1] != shape:
+    lead = a.shape[:-1]
+    if int(np.prod(lead)) == 1:
+        return np.ascontiguousarray(a.reshape(1, a.shape[-1]))
+    if lead != shape and (len(lead) > len(shape) or shape[len(shape) - len(lead):] != lead):
         a = np.broadcast_to(a, (*shape, a.shape[-1]))
     return np.ascontiguousarray(a.reshape(-1, a.shape[-1]))
 
