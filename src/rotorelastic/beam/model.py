@@ -775,8 +775,8 @@ def _point_inputs(model: BladeModel, q: NDArray, qd: NDArray | None, qdd: NDArra
         return g
 
     def fields_of(x: NDArray | None) -> NDArray:
-        if x is None:
-            return np.zeros((*batch, ne * ng + npt, nf))
+        if x is None:  # zero rates: one row, broadcast (the kernels tile it)
+            return np.zeros((1, nf))
         xb = np.asarray(x, dtype=float)
         if xb.shape[:-1] != batch:
             xb = np.broadcast_to(xb, (*batch, model.n_dof))
@@ -1041,7 +1041,7 @@ def axial_motion(
     """
     batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
     f_acc = p.fdd
-    p = dataclasses.replace(p, fdd=np.zeros_like(p.f))  # no axial inertia
+    p = dataclasses.replace(p, fdd=np.zeros((1, p.f.shape[-1])))  # no axial inertia
     q = _solve_axial_rows(model, batch, p, q, qd, factor, tol, max_iterations)
     ax = model.axial_dofs
     n_ax = len(ax)
