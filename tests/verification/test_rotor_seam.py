@@ -140,3 +140,23 @@ def test_modal_jacobian_matches_central_differences(model_rotor):
         np.testing.assert_allclose(jq[:, :, k], cq, atol=1e-5 * scale)
         np.testing.assert_allclose(jqd[:, :, k], cqd, atol=1e-5 * np.abs(jqd).max())
     assert dataclasses.is_dataclass(controls)
+
+
+def test_residual_from_the_expanded_point_inputs_is_the_formed_one(model_rotor):
+    """The modal residual assembles the beam from the fields ``expand`` already formed for
+    the axial solve (updated by the axial solution and its rates); forming them again from
+    the expanded DOF gives the same residual."""
+    from rotorelastic.beam import assemble
+
+    rotor = model_rotor
+    rng = np.random.default_rng(7)
+    psi = np.linspace(0.0, 2 * np.pi, 12, endpoint=False)
+    r, rd = (0.01 * rng.normal(size=(12, rotor.n_modes)) for _ in range(2))
+    controls = Controls(0.15, 0.02, -0.05)
+    state = expand(rotor, controls, psi, r, rd)
+    assert state.point_inputs is not None
+    kept = assemble(rotor.beam, state.q, state.qd, None, pitch=state.pitch, tangents=False,
+                    point_inputs=state.point_inputs).residual
+    formed = assemble(rotor.beam, state.q, state.qd, None, pitch=state.pitch,
+                      tangents=False).residual
+    np.testing.assert_allclose(kept, formed, rtol=0, atol=1e-13 * np.abs(formed).max())

@@ -809,6 +809,7 @@ def assemble(
     tangents: bool = True,
     damping: bool = True,
     mass_matrix: bool = True,
+    point_inputs: object | None = None,
 ) -> BeamSystem:
     """Nonlinear residual and exact tangents of the blade at a state.
 
@@ -840,13 +841,19 @@ def assemble(
     mass_matrix : bool
         With ``rates``, also form the mass matrix; False leaves it None (a linearization
         whose modal mass is known needs the stiffness and damping alone).
+    point_inputs : object, optional
+        The fields and geometry at the Gauss points of exactly this (q, qd, qdd, pitch),
+        as :func:`axial_motion` returns them (``with_inputs``): not formed again.
 
     Returns
     -------
     BeamSystem
     """
     at_rest = qd is None and qdd is None
-    batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
+    if isinstance(point_inputs, _PointInputs):
+        batch, p = np.asarray(q).shape[:-1], point_inputs
+    else:
+        batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
     q = np.asarray(q, dtype=float)
     qd = np.zeros_like(q) if qd is None else np.asarray(qd, dtype=float)
     ne, ng = model.weights.shape
@@ -1025,7 +1032,8 @@ def axial_motion(
     tol: float = 1e-12,
     max_iterations: int = 25,
     step: float = 1e-6,
-) -> tuple[NDArray, NDArray, NDArray | None]:
+    with_inputs: bool = False,
+) -> tuple:
     """The axial DOF in equilibrium and their rates (and accelerations) along a motion.
 
     Returns (q, q', q'') (..., n_dof): q as :func:`axial_equilibrium` gives it (the axial
@@ -1038,6 +1046,10 @@ def axial_motion(
     chord step -K_aa^-1 r_a from q: the axial rows being linear in the axial DOF, one step
     is the equilibrium there to round-off; the fields of those states are those of q
     shifted by the fields of its rates.
+
+    ``with_inputs`` (without ``qdd``): a fourth item, the point inputs of the returned
+    (q, q', zero accelerations) for :func:`assemble` (``point_inputs``), the fields of the
+    solution updated rather than formed again.
     """
     batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
     f_acc = p.fdd
@@ -1058,7 +1070,11 @@ def axial_motion(
     if qdd is None:
         du = chord_step(step * p.fd, step * qd, step * theta_d)
         qd[..., ax] += du / step
-        return q, qd, None
+        if not with_inputs:
+            return q, qd, None
+        f_shape = (*batch, p.f.shape[-2], len(AXIAL_FIELDS))
+        p.fd[..., : len(AXIAL_FIELDS)] += ((du / step) @ model._axial_field_map).reshape(f_shape)
+        return q, qd, None, p
     qdd = np.array(np.broadcast_to(np.asarray(qdd, dtype=float), q.shape))
     theta_dd = 0.0 if pitch_acceleration is None else np.asarray(pitch_acceleration, float)
     h = step

@@ -536,6 +536,8 @@ class BladeState:
     qd: NDArray[np.float64]
     qdd: NDArray[np.float64]
     pitch: NDArray[np.float64]  # control pitch added to the built-in distribution
+    # the beam's point inputs of (q, qd, no accelerations), where expand formed them
+    point_inputs: object | None = field(default=None, repr=False, compare=False)
 
 
 def expand(
@@ -570,9 +572,9 @@ def expand(
         q[:, ax] = axial_guess
     dp = controls.pitch_rate(psi)
     if rdd is None or not np.any(rdd):
-        q, qd, _ = axial_motion(rotor.beam, q, qd, factor=rotor.axial_lu, pitch=pitch,
-                                pitch_rate=dp)
-        return BladeState(psi, q, qd, qdd, pitch)
+        q, qd, _, inputs = axial_motion(rotor.beam, q, qd, factor=rotor.axial_lu,
+                                        pitch=pitch, pitch_rate=dp, with_inputs=True)
+        return BladeState(psi, q, qd, qdd, pitch, inputs)
     # With accelerations: the axial solution along the local motion
     # q(psi + h) = q + h q' + h^2 q'' / 2 (and the control pitch likewise), differenced
     # centrally for the axial rates and accelerations (the force summation needs the
@@ -809,6 +811,7 @@ def _modal_residual(rotor, controls, flight, psi, r, rd, axial_guess=None):
         pitch=state.pitch,
         tangents=False,
         field_loads=loads.field_loads,
+        point_inputs=state.point_inputs,
     )
     return sys.residual @ rotor.basis, state
 
