@@ -403,6 +403,16 @@ class BladeModel:
         return np.ascontiguousarray(per_dof.reshape(self.n_dof, -1))
 
     @cached_property
+    def _integration_map(self) -> NDArray:
+        """(w S gather)^T: (n_elements n_gauss 14, n_dof), point densities at the Gauss
+        points to the free-DOF vector of their integral, int S^T e dx summed over the
+        elements (``integrate_vector`` then ``scatter_vector`` in one product)."""
+        ne, ng, nf, _ = self.shape.shape
+        per_dof = self._field_map.reshape(self.n_dof, ne * ng, nf)
+        return np.ascontiguousarray(
+            (per_dof * self.weights.reshape(1, -1, 1)).reshape(self.n_dof, -1).T)
+
+    @cached_property
     def axial_dofs(self) -> NDArray[np.intp]:
         """Indices of the free DOF of the axial displacement u, in DOF order."""
         return np.nonzero(np.array([name == "u" for name in self.dof_fields], bool))[0]
@@ -876,21 +886,39 @@ def assemble(
         )
     shp = (*batch, ne, ng)
     n_g = ne * ng
-    element_residual = model.integrate_vector(e[..., :n_g, :].reshape((*shp, nf)))
-    if npt:
+    root_reaction = None
+    if not npt:
+        # integrated and summed into the free DOF in one product; the root element's
+        # vector alone for the reaction
+        density = e.reshape((*shp, nf))
+        if field_loads is not None:
+            density = density - np.asarray(field_loads, dtype=float)
+            root = np.matmul(model._weighted_shape_t[0],
+                             density[..., 0, :, :].reshape((*batch, ng * nf, 1)))[..., 0]
+            root_reaction = root[..., : len(NODE_DOFS)]
+        residual = density.reshape((*batch, n_g * nf)) @ model._integration_map
+    else:
+        element_residual = model.integrate_vector(e[..., :n_g, :].reshape((*shp, nf)))
         element_residual = element_residual.copy()
         pe = np.matmul(np.swapaxes(model.point_shape, -1, -2), e[..., n_g:, :, None])[..., 0]
         for k, el in enumerate(model.point_element):
             element_residual[..., el, :] += pe[..., k, :]
-    root_reaction = None
-    if field_loads is not None:
-        element_load = model.integrate_vector(np.asarray(field_loads, dtype=float))
-        element_residual = element_residual - element_load
-        root_reaction = element_residual[..., 0, : len(NODE_DOFS)]
-    residual = model.scatter_vector(element_residual)
+        if field_loads is not None:
+            element_load = model.integrate_vector(np.asarray(field_loads, dtype=float))
+            element_residual = element_residual - element_load
+            root_reaction = element_residual[..., 0, : len(NODE_DOFS)]
+        residual = model.scatter_vector(element_residual)
 
     def matrix(j: NDArray) -> NDArray:
-        me = model.integrate_matrix(j[..., :n_g, :, :].reshape((*shp, nf, nf)))
+        states = j.reshape((-1, *j.shape[-3:]))
+        if len(states) > 1 and np.array_equal(states[0], states[-1]) and np.all(
+            states == states[0]
+        ):
+            # the same point Jacobians at every state of the batch (the mass of a blade
+            # that neither bends nor twists, at any rotor speed): integrated once
+            one = matrix(states[0])
+            return np.broadcast_to(one, (*j.shape[:-3], *one.shape)).copy()
+        me = model.integrate_matrix(j[..., :n_g, :, :].reshape((*j.shape[:-3], ne, ng, nf, nf)))
         if npt:
             me = me.copy()
             sp_ = model.point_shape[..., model._matrix_dofs]
