@@ -378,14 +378,18 @@ class _Problem:
         ev.exact = tol is None or tol <= s.response_tol
         return ev
 
-    def linear(self, x: NDArray) -> _Evaluation:
+    def linear(self, x: NDArray, base: _Evaluation | None = None) -> _Evaluation:
         """The trim residual at x from one Newton step of the blade response, taken from
         the last kept solution with its time-FE Jacobian: the linear response to the
         change of the trim variables, for a column of the trim Jacobian (one evaluation
-        of the modal loads instead of a converged response)."""
+        of the modal loads instead of a converged response). Where x moves neither the
+        controls nor the flight of ``base`` (the tail-rotor collective), the blade's
+        response and hub loads are those of ``base``: only the vehicle's balance changes."""
         assert self.nodal is not None and self.factor is not None
         controls = Controls(float(x[0]), float(x[1]), float(x[2]))
         flight = self.flight(x)
+        if base is not None and controls == base.response.controls and flight == base.flight:
+            return self._evaluation(x, base.response, base.hub)
         force = corrected_force(modal_force(self.rotor, controls, flight),
                                 None if self.correction is None else self.correction.modal)
         nodal = newton_step(self.rotor.modal_mass, force, self.s.mesh, self.nodal, self.factor)
@@ -394,18 +398,23 @@ class _Problem:
                              PeriodicSolution(self.s.mesh, nodal, True, 1))
         return self._evaluation(x, resp)
 
-    def _evaluation(self, x: NDArray, resp: BladeResponse) -> _Evaluation:
+    def _evaluation(self, x: NDArray, resp: BladeResponse,
+                    hub: HubLoads | None = None) -> _Evaluation:
+        """The trim residual of the response ``resp`` at x (``hub``: its hub loads, known)."""
         rotor, controls, flight = self.rotor, resp.controls, resp.flight
         psi = np.linspace(0.0, 2.0 * np.pi, self.s.azimuths, endpoint=False)
-        state = resp.state(psi)
-        hub = hub_loads(rotor, root_loads(rotor, controls, flight, state))
-        if self.correction is not None:
-            hub = hub_from_coefficients(rotor, hub.coefficients + self.correction.hub)
+        state = None
+        if hub is None:
+            state = resp.state(psi)
+            hub = hub_loads(rotor, root_loads(rotor, controls, flight, state))
+            if self.correction is not None:
+                hub = hub_from_coefficients(rotor, hub.coefficients + self.correction.hub)
         c = hub.coefficients
         extra = np.zeros(0)
         if self.moments:
             k = self.n_base
-            cl, cm = aerodynamic_moments(rotor, controls, flight, state)
+            cl, cm = aerodynamic_moments(rotor, controls, flight,
+                                         resp.state(psi) if state is None else state)
             extra = np.array([x[k] - cl / self.weight, x[k + 1] - cm / self.weight])
         if self.target.kind is TrimKind.WIND_TUNNEL:
             t = self.target
@@ -593,7 +602,7 @@ def trim(
         for k in range(n):
             xp = xv.copy()
             xp[k] += s.fd_step
-            col = problem.linear(xp)
+            col = problem.linear(xp, base=ref)
             jac[:, k] = (col.residual - base) / s.fd_step
             sensitivity[k] = (col.response.solution.nodal - nodal) / s.fd_step
         problem.sensitivity = sensitivity
