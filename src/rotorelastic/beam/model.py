@@ -1153,7 +1153,8 @@ def generalized_load(model: BladeModel, field_loads: NDArray) -> NDArray:
     -------
     ndarray (..., n_dof)
     """
-    return model.scatter_vector(model.integrate_vector(np.asarray(field_loads, dtype=float)))
+    fl = np.asarray(field_loads, dtype=float)
+    return fl.reshape((*fl.shape[:-3], -1)) @ model._integration_map
 
 
 def field_index(name: str) -> int:

@@ -40,7 +40,6 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from rotorelastic.aero import SectionLoads
-from rotorelastic.beam.model import generalized_load
 from rotorelastic.errors import InputError
 from rotorelastic.inflow.drees import InducedInflow
 from rotorelastic.inflow.dynamic import (
@@ -54,6 +53,7 @@ from rotorelastic.inflow.dynamic import (
 )
 from rotorelastic.rotor.jacobian import (
     directional_aero_loads,
+    modal_aero_derivative,
     modal_directions,
     structural_tangents,
 )
@@ -284,7 +284,6 @@ def inflow_linearization(
                                                              coords, rates)
     nq, n = coords.shape
     nf = len(shapes)
-    model = rotor.beam
     radius = rotor.stations
     f = shape_values(rotor, shapes)
     dq, dqd = modal_directions(g_q, e_d, w_q)
@@ -299,8 +298,7 @@ def inflow_linearization(
     batch_flight = dataclasses.replace(flight, inflow=ShiftedInflow(flight.inflow, shift))
     loads = directional_aero_loads(rotor, controls, flight, state, dq, dqd, step,
                                    flight_of_batch=batch_flight)
-    modal = generalized_load(model, loads.field_loads) @ rotor.basis
-    d_modal = (modal[nq:].reshape(nq, n_dir, n) - modal[:nq, None, :]) / step
+    d_modal = modal_aero_derivative(rotor, loads, nq, n_dir, step)
     integrals = np.einsum("peg,keg->pk", normal_force(rotor, loads.section), f)
     d_int = (integrals[nq:].reshape(nq, n_dir, nf) - integrals[:nq, None, :]) / step
     # g = internal - aerodynamic modal load

@@ -36,7 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rotorelastic.beam import assemble
-from rotorelastic.beam.model import axial_stiffness, formed, generalized_load
+from rotorelastic.beam.model import axial_stiffness, formed
 from rotorelastic.rotor.model import (
     AeroLoads,
     AxialTreatment,
@@ -130,8 +130,8 @@ def tangent_jacobian(
         n = r.shape[1]
         loads = directional_aero_loads(rotor, controls, flight, state, *modal_directions(
             g_q, e_d, w_q), step)
-        base, load = _modal_aero(rotor, loads, len(psi), 2 * n)
-        dload = (load - base[:, None, :]) / step  # (nq, 2n, n): d(modal aero load)/d direction
+        # (nq, 2n, n): d(modal aero load)/d direction
+        dload = modal_aero_derivative(rotor, loads, len(psi), 2 * n, step)
         k_a = np.transpose(dload[:, :n, :], (0, 2, 1))
         c_a = np.transpose(dload[:, n:, :], (0, 2, 1))
         return k_s - k_a, c_s - c_a
@@ -172,15 +172,20 @@ def directional_aero_loads(rotor: RotorModel, controls: Controls, flight: Flight
                       pert)
 
 
-def _modal_aero(rotor: RotorModel, loads: AeroLoads, nq: int, n_dir: int):
-    """The modal aerodynamic loads of a :func:`directional_aero_loads` batch: base (nq, n)
-    and perturbed (nq, n_dir, n)."""
-    load = generalized_load(rotor.beam, loads.field_loads) @ rotor.basis
-    return load[:nq], load[nq:].reshape(nq, n_dir, -1)
+def modal_aero_derivative(rotor: RotorModel, loads: AeroLoads, nq: int, n_dir: int,
+                          step: float) -> FloatArray:
+    """d(modal aerodynamic load)/d direction (nq, n_dir, n) of a
+    :func:`directional_aero_loads` batch: the field loads differenced point by point, then
+    projected (a projection of differences, so that the rounding of the projection, which
+    depends on where a row sits in the batch, is not divided by the step)."""
+    fl = loads.field_loads
+    d_fl = (fl[nq:].reshape(nq, n_dir, *fl.shape[1:]) - fl[:nq, None]) / step
+    return rotor.modal_load(d_fl)
 
 
 __all__ = [
     "directional_aero_loads",
+    "modal_aero_derivative",
     "modal_directions",
     "structural_tangents",
     "tangent_jacobian",

@@ -282,6 +282,18 @@ class RotorModel:
         return controls.pitch(psi) - self.builtin_pitch_075
 
     @cached_property
+    def modal_load_map(self) -> NDArray[np.float64]:
+        """Field loads at the Gauss points to the modal loads, (n_elements n_gauss 14,
+        n_modes): the generalized load (``beam.generalized_load``) projected on the basis
+        in one product."""
+        return np.ascontiguousarray(self.beam._integration_map @ self.basis)
+
+    def modal_load(self, field_loads: NDArray) -> NDArray[np.float64]:
+        """Modal loads Phi^T Q (..., n_modes) of field loads (..., n_elements, n_gauss, 14)."""
+        fl = np.asarray(field_loads, dtype=float)
+        return fl.reshape((*fl.shape[:-3], -1)) @ self.modal_load_map
+
+    @cached_property
     def section_map(self) -> NDArray[np.float64]:
         """The linear map from the blade's DOF to what the aerodynamics reads at the Gauss
         points, (n_dof, n_elements n_gauss 6): the displacement of the elastic axis

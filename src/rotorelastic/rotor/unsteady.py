@@ -98,7 +98,6 @@ from rotorelastic.aero.dynamic_stall import (
 from rotorelastic.aero.indicial import INPUT_MAP, N_STATES
 from rotorelastic.beam import assemble
 from rotorelastic.beam.derive import FIELDS
-from rotorelastic.beam.model import generalized_load
 from rotorelastic.errors import InputError
 from rotorelastic.rotor.model import (
     BladeState,
@@ -349,8 +348,8 @@ def evaluate_state(rotor: RotorModel, aero: UnsteadyAero, controls: Controls, fl
                             tangents=False, rates=False).residual @ basis
     else:
         g_struct = np.zeros(())
-    load_lb = generalized_load(rotor.beam, fl) @ basis
-    load_qs = generalized_load(rotor.beam, qs.field_loads) @ basis
+    load_lb = rotor.modal_load(fl)
+    load_qs = rotor.modal_load(qs.field_loads)
     return UnsteadyEvaluation(
         states=x_s,
         residual=g_struct - load_lb,
@@ -470,7 +469,7 @@ def aero_state_jacobians(rotor: RotorModel, evaluation: UnsteadyEvaluation,
     unit = np.zeros((ne * ng * nf, ne, ng, nf))
     idx = np.arange(ne * ng * nf)
     unit[idx, idx // (ng * nf), (idx // nf) % ng, idx % nf] = 1.0
-    gmap = (generalized_load(rotor.beam, unit) @ rotor.basis).reshape(ne, ng, nf, n)
+    gmap = rotor.modal_load_map.reshape(ne, ng, nf, n)
     # field-load change per unit state, all stations at once, 8 channel batches
     state = expand(rotor, controls, np.atleast_1d(psi), np.atleast_2d(r), np.atleast_2d(rd),
                    axial_guess=evaluation.axial)
