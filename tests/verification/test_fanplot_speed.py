@@ -9,7 +9,11 @@ blade with precone, pitch, pretwist and shear DOF, the same without shear DOF, a
 symmetric section at rest (exactly repeated flap and lag eigenvalues), and a pencil
 with an indefinite K (a speed beyond an instability: left to the dense reduction on M).
 The batched steady Newton factors its tangents as one band matrix
-(``steady.tangent_solver``), compared with NumPy's dense solve.
+(``steady.tangent_solver``), compared with NumPy's dense solve. Newton's own tangents,
+which the fan plot takes where Newton stops at their point (``steady.newton_system``),
+equal a fresh assembly at the solution; the band of the assembled matrices lies inside
+the structural bound the band solvers start from; the mass matrix integrated once for a
+batch of equal point Jacobians equals the one integrated state by state.
 """
 
 from __future__ import annotations
@@ -17,10 +21,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from rotorelastic.beam import Blade, discretize
+from rotorelastic.beam import Blade, assemble, discretize
 from rotorelastic.modes import fan_plot, rotating_modes
 from rotorelastic.modes import vibration as vib
-from rotorelastic.modes.steady import newton, tangent_solver
+from rotorelastic.modes.steady import (
+    bandwidths,
+    newton,
+    newton_system,
+    structural_bandwidth,
+    tangent_solver,
+)
 from rotorelastic.section.properties import SectionMass, SectionProperties, ShearModel
 
 
@@ -111,8 +121,9 @@ def test_an_indefinite_stiffness_is_left_to_the_reduction_on_mass():
     _assert_same_modes(lam, shapes, k, m, 8)
 
 
-def test_fan_plot_equals_rotating_modes_at_each_speed():
-    blade = _coupled()
+@pytest.mark.parametrize("name", ["uniform", "coupled"])
+def test_fan_plot_equals_rotating_modes_at_each_speed(name):
+    blade = BLADES[name]()
     speeds = np.linspace(0.0, 1.2, 5) * blade.rotor_speed
     fan = fan_plot(blade, speeds, n_modes=8)
     for i, speed in enumerate(speeds):
@@ -124,8 +135,6 @@ def test_fan_plot_equals_rotating_modes_at_each_speed():
 def test_batched_band_solve_equals_the_dense_solve():
     model = discretize(_coupled())
     speeds = np.linspace(0.2, 1.2, 6) * model.scales.rotor_speed
-    from rotorelastic.beam import assemble
-
     tangent = assemble(model, newton(model, speeds)[0], rotor_speed=speeds,
                        rates=False).stiffness
     b = np.random.default_rng(1).normal(size=(len(speeds), model.n_dof))
@@ -134,3 +143,44 @@ def test_batched_band_solve_equals_the_dense_solve():
     np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-12 * np.abs(want).max())
     single = tangent_solver(tangent[2])(b[2])
     np.testing.assert_allclose(single, want[2], rtol=1e-10, atol=1e-12 * np.abs(want).max())
+
+
+@pytest.mark.parametrize("name", list(BLADES))
+def test_newton_tangents_are_those_at_the_solution(name):
+    model = discretize(BLADES[name]())
+    speeds = np.linspace(0.0, 1.2, 7) * model.scales.rotor_speed
+    q, _, norm, system = newton_system(model, speeds, mass=True)
+    q_plain, _, norm_plain = newton(model, speeds)
+    np.testing.assert_array_equal(q, q_plain)
+    np.testing.assert_array_equal(norm, norm_plain)
+    # the untwisted blades without offsets: the axial predictor solves them, and Newton
+    # stops at its first tangent; the coupled ones end on a step (no system)
+    assert (system is not None) == (name in ("uniform", "symmetric"))
+    if system is None:
+        return
+    fresh = assemble(model, q, rotor_speed=speeds, damping=False)
+    for got, want in ((system.stiffness, fresh.stiffness), (system.mass, fresh.mass)):
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-13 * np.abs(want).max())
+
+
+@pytest.mark.parametrize("name", list(BLADES))
+def test_structural_bandwidth_bounds_the_assembled_matrices(name):
+    model = discretize(BLADES[name]())
+    speeds = np.linspace(0.0, 1.2, 4) * model.scales.rotor_speed
+    system = assemble(model, newton(model, speeds)[0], rotor_speed=speeds)
+    bound = structural_bandwidth(model)
+    for matrix in (system.stiffness, system.damping, system.mass):
+        exact = bandwidths(matrix)
+        assert max(exact) <= bound
+        assert bandwidths(matrix, bound) == exact
+
+
+def test_equal_point_jacobians_are_integrated_once():
+    model = discretize(_uniform(8))
+    speeds = np.linspace(0.0, 1.2, 5) * model.scales.rotor_speed
+    q = newton(model, speeds)[0]  # axial stretch only: the mass density is the same
+    mass = assemble(model, q, rotor_speed=speeds, damping=False).mass
+    for i, speed in enumerate(speeds):
+        single = assemble(model, q[i], rotor_speed=speed, damping=False).mass
+        np.testing.assert_allclose(mass[i], single, rtol=0, atol=1e-15 * np.abs(single).max())
+    assert mass.flags.writeable

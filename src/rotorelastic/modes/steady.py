@@ -12,10 +12,16 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import lu_factor, lu_solve
-from scipy.linalg.lapack import dgbtrf, dgbtrs
+from scipy.linalg.lapack import dgbtrf, dgbtrs, dgetrf, dgetrs
 
-from rotorelastic.beam.model import Blade, BladeModel, assemble, discretize, formed
+from rotorelastic.beam.model import (
+    BeamSystem,
+    Blade,
+    BladeModel,
+    assemble,
+    discretize,
+    formed,
+)
 from rotorelastic.errors import SolutionError
 
 
@@ -59,14 +65,49 @@ def as_model(blade: Blade | BladeModel) -> BladeModel:
     return blade if isinstance(blade, BladeModel) else discretize(blade)
 
 
-def _bandwidths(pattern: NDArray) -> tuple[int, int]:
-    """Lower and upper bandwidths of a nonzero pattern (n, n)."""
-    rows, cols = np.nonzero(pattern)
-    return (int(max(0, np.max(rows - cols, initial=0))),
-            int(max(0, np.max(cols - rows, initial=0))))
+def structural_bandwidth(model: BladeModel) -> int:
+    """Half-bandwidth of the pattern of the assembled stiffness and mass matrices.
+
+    The largest distance between two free DOF of one element: each element couples only
+    its own DOF, the concentrated masses sit in elements and the root springs are
+    diagonal, so every entry of the stiffness and the mass of
+    ``rotorelastic.beam.model.assemble`` farther from the diagonal is zero (and of the
+    damping, without a structural damping matrix).
+    """
+    e = model.element_dofs
+    free = e >= 0
+    rows = np.any(free, axis=1)
+    hi = np.max(np.where(free, e, -1), axis=1)
+    lo = np.min(np.where(free, e, model.n_dof), axis=1)
+    return int(np.max(hi[rows] - lo[rows], initial=0))
 
 
-def tangent_solver(a: NDArray):
+def bandwidths(a: NDArray, bound: int | None = None) -> tuple[int, int]:
+    """Lower and upper bandwidths of the nonzero pattern of a matrix or a batch (..., n, n).
+
+    With ``bound``, a bandwidth the pattern is known not to exceed (e.g.
+    :func:`structural_bandwidth`), only the diagonals inside it are looked at, from the
+    outside in, instead of every entry of the batch.
+    """
+    n = a.shape[-1]
+    if bound is None:
+        pattern = a != 0
+        if a.ndim > 2:
+            pattern = np.any(pattern.reshape(-1, n, n), axis=0)
+        rows, cols = np.nonzero(pattern)
+        return (int(max(0, np.max(rows - cols, initial=0))),
+                int(max(0, np.max(cols - rows, initial=0))))
+
+    def inward(sign: int) -> int:
+        for d in range(min(bound, n - 1), 0, -1):
+            if np.any(np.diagonal(a, sign * d, -2, -1)):
+                return d
+        return 0
+
+    return inward(-1), inward(1)
+
+
+def tangent_solver(a: NDArray, bandwidth: int | None = None):
     """``b -> a^-1 b`` for a tangent stiffness ``a`` (n, n) or a batch (..., n, n).
 
     The matrix is factored once. The beam's tangent is banded (each DOF couples only to
@@ -74,8 +115,9 @@ def tangent_solver(a: NDArray):
     O(n^3) (LAPACK gbtrf, partial pivoting); a batch is factored as one block-diagonal
     band matrix, its blocks stacked along the diagonal (no row of one block has an entry
     in another's columns, so neither the pivoting nor the fill-in crosses a block).
-    Without a narrow band, a single matrix is LU-factored densely and a batch is solved
-    with NumPy's dense solve.
+    Where the band is too wide to save work (the band factor's 2 n l (l + u + 1) flops
+    above the dense 2 n^3 / 3), each matrix is LU-factored densely. ``bandwidth`` bounds
+    the band where it is known (see :func:`bandwidths`).
 
     Raises
     ------
@@ -84,13 +126,22 @@ def tangent_solver(a: NDArray):
     """
     n = a.shape[-1]
     stack = a.reshape(-1, n, n)
-    lower, upper = _bandwidths(np.any(stack != 0, axis=0))
-    if 4 * (lower + upper + 1) > n:
-        if a.ndim != 2:
-            return lambda b: np.linalg.solve(a, b[..., None])[..., 0]
-        lu = lu_factor(a, check_finite=False)
-        return lambda b: lu_solve(lu, b, check_finite=False)
+    lower, upper = bandwidths(stack, bandwidth)
     count = stack.shape[0]
+    if 3 * lower * (lower + upper + 1) >= n * n:
+        factors = [dgetrf(x)[:3] for x in stack]
+        if any(info > 0 for *_, info in factors):
+            raise np.linalg.LinAlgError("singular tangent stiffness")
+
+        def solve_dense(b: NDArray) -> NDArray:
+            rhs = np.asarray(b, dtype=float)
+            flat = np.broadcast_to(rhs, (*a.shape[:-2], *rhs.shape[a.ndim - 2 :]))
+            flat = flat.reshape(count, n, -1)
+            x = np.stack([dgetrs(lu, piv, r)[0]
+                          for (lu, piv, _), r in zip(factors, flat, strict=True)])
+            return x.reshape(rhs.shape)
+
+        return solve_dense
     band = np.zeros((2 * lower + upper + 1, count, n))  # gbtrf storage, fill-in rows first
     for k in range(-lower, upper + 1):
         band[lower + upper - k, :, max(k, 0) : n + min(k, 0)] = np.diagonal(stack, k, -2, -1)
@@ -104,6 +155,13 @@ def tangent_solver(a: NDArray):
         return x.reshape(rhs.shape)
 
     return solve
+
+
+ROUNDOFF_STEP = 1e-12
+"""Newton stops at a point from which its step is below ``ROUNDOFF_STEP |q|`` (max-norms)
+at every speed: the point is the solution to round-off (the step is the round-off of the
+residual, e.g. of the axial predictor's solve, through the tangent), and the tangents
+formed there are the solution's."""
 
 
 def newton(
@@ -127,7 +185,8 @@ def newton(
         Starting point (zero by default).
     tol : float
         Convergence on the max-norm of the Newton step relative to max(1, |q|) and of
-        the residual relative to the largest tangent diagonal.
+        the residual relative to the largest tangent diagonal; a point from which the
+        step is below ``ROUNDOFF_STEP`` |q| is the solution itself.
     max_iter : int
 
     Returns
@@ -136,47 +195,115 @@ def newton(
     iterations : int
     residual_norm : ndarray (...)
     """
+    q, iterations, norm, _ = newton_system(model, rotor_speed, load, q0, tol, max_iter)
+    return q, iterations, norm
+
+
+def _axial_predictor(model: BladeModel, batch: tuple[int, ...], speed: NDArray | None,
+                     load: NDArray | None) -> tuple[NDArray, bool]:
+    """The start of Newton from q = 0: the axial DOF alone solved, the others at zero.
+
+    At q = 0 the tangent has no tension, and a full Newton step would deflect a soft
+    blade by the order of its length; the centrifugal tension is established first. The
+    axial rows are linear in the axial DOF (the tension EA (u' + (v'^2 + w'^2) / 2) and
+    the centrifugal load are), so one solve with the axial tangent K_uu at q = 0 gives
+    them (to round-off, which the first Newton step removes). At q = 0 the residual and
+    the tangent are quadratic in the rotor speed (the centrifugal terms, with Omega^2; no
+    rates, so no Coriolis terms): for a batch of speeds they are formed at two speeds, 0
+    and the nominal one, ``K(Omega) = K(0) + (Omega / Omega_ref)^2 (K(Omega_ref) - K(0))``.
+
+    Returns the state and whether the load at q = 0 has no other than axial components
+    (a blade whose bending and torsion the centrifugal force does not load: the state is
+    then the solution, to the round-off of its axial DOF).
+    """
+    axial = np.array([name == "u" for name in model.dof_fields])
+    q = np.zeros((*batch, model.n_dof))
+    omega = np.broadcast_to(model.rotor_speed_ratio(speed), batch)
+    ends = assemble(model, np.zeros(model.n_dof),
+                    rotor_speed=np.array([0.0, model.scales.rotor_speed]), rates=False)
+    k_ends = formed(ends.stiffness)[:, axial][..., axial]
+    square = (omega**2)[..., None]
+    r_ends = ends.residual[:, axial]
+    residual = r_ends[0] + square * (r_ends[1] - r_ends[0])
+    k_uu = k_ends[0] + square[..., None] * (k_ends[1] - k_ends[0])
+    axial_only = not np.any(ends.residual[:, ~axial])
+    if load is not None:
+        load = np.asarray(load, dtype=float)
+        residual = residual - load[..., axial]
+        axial_only = axial_only and not np.any(load[..., ~axial])
+    q[..., axial] = tangent_solver(k_uu)(-residual)
+    return q, axial_only
+
+
+def newton_system(
+    model: BladeModel,
+    rotor_speed: NDArray | float | None,
+    load: NDArray | None = None,
+    q0: NDArray | None = None,
+    tol: float = 1e-10,
+    max_iter: int = 30,
+    *,
+    mass: bool = False,
+) -> tuple[NDArray, int, NDArray, BeamSystem | None]:
+    """:func:`newton`, and the tangents at the solution where they came with it.
+
+    Where Newton stops at the point of its last tangent (the step from there below
+    ``ROUNDOFF_STEP`` |q|), the system assembled there is the one at the solution and is
+    returned, with the mass matrix where ``mass`` asks for it (the rotating modes need K
+    and M there), sparing its assembly again; where it stops after a step, None. The mass
+    matrix is formed only with a tangent from which the step is expected to be that
+    small: the first, where the axial predictor solves the blade (the centrifugal force
+    loads neither bending nor torsion at q = 0), and the next one where the simplified
+    step of the line search (the next Newton step measured with the current tangent)
+    is.
+
+    Returns
+    -------
+    q, iterations, residual_norm
+        As :func:`newton`.
+    system : BeamSystem or None
+    """
     omega = model.rotor_speed_ratio(rotor_speed)
     batch = np.shape(omega)
-    q = np.zeros((*batch, model.n_dof)) if q0 is None else np.array(q0, dtype=float)
-    q = np.broadcast_to(q, (*batch, model.n_dof)).copy()
     speed = None if rotor_speed is None else np.asarray(rotor_speed, dtype=float)
     axial = np.array([name == "u" for name in model.dof_fields])
     sub = np.ix_(axial, axial)
+    bound = structural_bandwidth(model)
 
     def residual_at(x: NDArray) -> NDArray:
         return assemble(model, x, rotor_speed=speed, load=load, rates=False,
                         tangents=False).residual
 
-    def axial_relax(x: NDArray, sweeps: int = 2) -> NDArray:
-        """Solve the axial DOF alone (Newton on the axial rows) from x. The axial rows
-        are linear in the axial DOF (the tension EA (u' + (v'^2 + w'^2) / 2) and the
-        centrifugal load are), so the axial tangent is formed once and the later sweeps
-        only remove round-off."""
+    def axial_relax(x: NDArray) -> NDArray:
+        """One Newton step on the axial rows alone from x (they are linear in the axial
+        DOF)."""
         x = x.copy()
         sys_ = assemble(model, x, rotor_speed=speed, load=load, rates=False)
         solve_uu = tangent_solver(formed(sys_.stiffness)[..., sub[0], sub[1]])
-        residual = sys_.residual
-        for sweep in range(sweeps):
-            if sweep:
-                residual = residual_at(x)
-            x[..., axial] += solve_uu(-residual[..., axial])
+        x[..., axial] += solve_uu(-sys_.residual[..., axial])
         return x
 
+    with_mass = False
     if q0 is None:
-        # Predictor: establish the centrifugal tension first, solving for the axial DOF
-        # alone. At q = 0 the tangent has no tension, and a full Newton step would
-        # deflect a soft blade by the order of its length.
-        q = axial_relax(q)
+        q, with_mass = _axial_predictor(model, batch, speed, load)
+        with_mass = with_mass and mass
+    else:
+        q = np.broadcast_to(np.array(q0, dtype=float), (*batch, model.n_dof)).copy()
     norm = np.full(batch, np.inf)
     for iteration in range(1, max_iter + 1):
         # the tangent at the accepted point; the trial points of the line search need
         # only their residual
-        system = assemble(model, q, rotor_speed=speed, load=load, rates=False)
+        system = assemble(model, q, rotor_speed=speed, load=load, rates=with_mass,
+                          damping=False)
         tangent = formed(system.stiffness)
-        solve = tangent_solver(tangent)
+        solve = tangent_solver(tangent, bound)
         step = solve(-system.residual)
         step_norm = np.max(np.abs(step), axis=-1)
+        size = np.max(np.abs(q), axis=-1)
+        if np.all(step_norm <= ROUNDOFF_STEP * size):
+            # q is the solution to round-off: no step, and the tangents are those there
+            norm = np.max(np.abs(system.residual), axis=-1)
+            return q, iteration, norm, system if with_mass == mass else None
         stiff = np.max(np.abs(np.diagonal(tangent, axis1=-2, axis2=-1)), axis=-1)
         # round-off level of the residual: |K| |q| times a few machine epsilons
         floor = 1e-14 * stiff * np.maximum(np.max(np.abs(q), axis=-1), 1e-6)
@@ -186,7 +313,7 @@ def newton(
             if attempt % 2:
                 # A stiff axial rigidity makes the bending part of a step stretch the blade
                 # by w'^2 / 2 at a cost of EA: relax the axial DOF before judging the step.
-                trial = axial_relax(trial, 1)
+                trial = axial_relax(trial)
             trial_residual = residual_at(trial)
             trial_norm = np.max(np.abs(trial_residual), axis=-1)
             # natural monotonicity test (Deuflhard): the next Newton step, measured with
@@ -199,11 +326,12 @@ def newton(
             if attempt % 2:
                 scale /= 2
         q, norm = trial, trial_norm
-        small_step = np.max(np.abs(scale * step), axis=-1) <= tol * np.maximum(
-            1.0, np.max(np.abs(q), axis=-1)
-        )
+        size = np.max(np.abs(q), axis=-1)
+        small_step = np.max(np.abs(scale * step), axis=-1) <= tol * np.maximum(1.0, size)
         if np.all(small_step | (norm <= floor)):
-            return q, iteration, norm
+            return q, iteration, norm, None
+        # the next step, as the simplified one estimates it, may end the iteration
+        with_mass = mass and bool(np.all(simplified_norm <= ROUNDOFF_STEP * size))
     raise SolutionError(
         f"steady state did not converge in {max_iter} Newton iterations "
         f"(residual {np.max(norm):.3g})",

@@ -42,7 +42,13 @@ from scipy.linalg.lapack import dpbtrf, dtbtrs
 
 from rotorelastic.beam.model import Blade, BladeModel, assemble, formed
 from rotorelastic.errors import InputError
-from rotorelastic.modes.steady import SteadyState, as_model, newton
+from rotorelastic.modes.steady import (
+    SteadyState,
+    as_model,
+    bandwidths,
+    newton_system,
+    structural_bandwidth,
+)
 from rotorelastic.threads import one_blas_thread
 
 
@@ -176,7 +182,12 @@ def _group_masks(model: BladeModel) -> NDArray[np.bool_]:
     return np.array([np.isin(fields, _GROUPS[k]) for k in KINDS])
 
 
-def _eigen(stiffness: NDArray, mass: NDArray, n_modes: int) -> tuple[NDArray, NDArray]:
+def _symmetric(a: NDArray) -> NDArray:
+    return (a + np.swapaxes(a, -1, -2)) / 2
+
+
+def _eigen(stiffness: NDArray, mass: NDArray, n_modes: int,
+           bandwidth: int | None = None) -> tuple[NDArray, NDArray]:
     """Symmetric generalized eigenproblem, lowest ``n_modes`` modes, one pair or a batch.
 
     Solved in inverse form, ``(L^-1 M L^-T) y = (1 / lambda) y`` with ``K = L L^T``: the
@@ -186,19 +197,20 @@ def _eigen(stiffness: NDArray, mass: NDArray, n_modes: int) -> tuple[NDArray, ND
     and lag modes). Where K is not positive definite (a rotor speed beyond an instability
     of the steady state) the reduction on M is used. A batch is solved by the banded
     Lanczos iteration of :func:`_eigen_lanczos`; the pairs it leaves (no narrow band, too
-    few DOF, K not positive definite, not converged) by :func:`_eigen_single`.
+    few DOF, K not positive definite, not converged) by :func:`_eigen_single`. The
+    symmetric parts of K and M are used; ``bandwidth`` bounds their band where it is
+    known (``steady.structural_bandwidth``).
     """
-    k = (stiffness + np.swapaxes(stiffness, -1, -2)) / 2
-    m = (mass + np.swapaxes(mass, -1, -2)) / 2
-    if k.ndim == 2:
-        return _eigen_single(k, m, n_modes)
-    n = k.shape[-1]
-    ks, ms = k.reshape(-1, n, n), m.reshape(-1, n, n)
+    if stiffness.ndim == 2:
+        return _eigen_single(_symmetric(stiffness), _symmetric(mass), n_modes)
+    n = stiffness.shape[-1]
+    ks, ms = stiffness.reshape(-1, n, n), mass.reshape(-1, n, n)
     count = min(n_modes, n)
-    lam, shapes, done = _eigen_lanczos(ks, ms, count)
+    lam, shapes, done = _eigen_lanczos(ks, ms, count, bandwidth)
     for i in np.nonzero(~done)[0]:
-        lam[i], shapes[i] = _eigen_single(ks[i], ms[i], count)
-    return lam.reshape((*k.shape[:-2], count)), shapes.reshape((*k.shape[:-2], n, count))
+        lam[i], shapes[i] = _eigen_single(_symmetric(ks[i]), _symmetric(ms[i]), count)
+    batch = stiffness.shape[:-2]
+    return lam.reshape((*batch, count)), shapes.reshape((*batch, n, count))
 
 
 LANCZOS_BLOCK = 2
@@ -213,17 +225,30 @@ epsilons, the size the dense reduction commits in forming C."""
 
 
 def _band_lower(a: NDArray, kd: int) -> NDArray:
-    """Lower band storage (kd + 1, n * batch) of a batch of symmetric matrices
-    (batch, n, n), the blocks stacked along the diagonal (LAPACK pbtrf / sbmv layout)."""
+    """Lower band storage (kd + 1, n * batch) of the symmetric parts (a + a^T) / 2 of a
+    batch of matrices (batch, n, n), the blocks stacked along the diagonal (LAPACK
+    pbtrf / sbmv layout)."""
     count, n, _ = a.shape
     band = np.zeros((kd + 1, count, n))
-    for i in range(kd + 1):
-        band[i, :, : n - i] = np.diagonal(a, -i, -2, -1)
+    band[0] = np.diagonal(a, 0, -2, -1)
+    for i in range(1, kd + 1):
+        band[i, :, : n - i] = (np.diagonal(a, -i, -2, -1) + np.diagonal(a, i, -2, -1)) / 2
     return band.reshape(kd + 1, count * n)
 
 
+def _band_transpose(lower: NDArray) -> NDArray:
+    """Upper band storage of L^T from the lower band storage of L (kd + 1, n): the
+    triangular band solve with L^T runs about twice as fast as an upper solve (LAPACK
+    tbtrs, ``uplo="U"``) as it does as a transposed lower one."""
+    kd = lower.shape[0] - 1
+    upper = np.zeros_like(lower)
+    for d in range(kd + 1):
+        upper[kd - d, d:] = lower[d, : lower.shape[1] - d]
+    return upper
+
+
 def _eigen_lanczos(
-    k: NDArray, m: NDArray, n_modes: int
+    k: NDArray, m: NDArray, n_modes: int, bandwidth: int | None = None
 ) -> tuple[NDArray, NDArray, NDArray]:
     """Lowest modes of a batch (B, n, n) of banded pencils by block Lanczos in inverse
     form.
@@ -239,6 +264,8 @@ def _eigen_lanczos(
     ``n_modes`` while a residual is above ``LANCZOS_TOLERANCE``, up to ``8 n_modes``
     (and n / 2: a smaller pencil is left to the dense solver).
     The pencils are solved together, the B Cholesky factors stacked as one band matrix.
+    The symmetric parts of k and m are used; ``bandwidth`` bounds their band where it is
+    known.
 
     Returns
     -------
@@ -258,9 +285,10 @@ def _eigen_lanczos(
     p = LANCZOS_BLOCK
     first = 3 * max(n_modes, p)
     last = min(8 * max(n_modes, p), n // 2)
-    rows, cols = np.nonzero(np.any(k != 0, axis=0) | np.any(m != 0, axis=0))
-    kd = int(np.max(rows - cols, initial=0))
-    if first > last or 4 * (kd + 1) > n:
+    if first > last:
+        return lam, shapes, done
+    kd = max(*bandwidths(k, bandwidth), *bandwidths(m, bandwidth))
+    if 4 * (kd + 1) > n:
         return lam, shapes, done
     stiff = _band_lower(k, kd).reshape(kd + 1, count, n)
     factors = np.zeros_like(stiff)
@@ -272,15 +300,18 @@ def _eigen_lanczos(
     if not len(solved):
         return lam, shapes, done
     size = len(solved) * n
-    factor = factors[:, solved].reshape(kd + 1, size)
-    mass_band = _band_lower(m[solved], kd)
+    if len(solved) < count:
+        factors, m = factors[:, solved], m[solved]
+    factor = factors.reshape(kd + 1, size)
+    factor_t = _band_transpose(factor)
+    mass_band = _band_lower(m, kd)
 
     def inverse_form(z: NDArray) -> NDArray:
         """C z for blocks z (B, n, p)."""
-        x, _ = dtbtrs(factor, z.reshape(size, -1), uplo="L", trans="T")
+        x, _ = dtbtrs(factor_t, z.reshape(size, -1), uplo="U")
         mx = np.column_stack([dsbmv(kd, 1.0, mass_band, x[:, j], lower=1)
                               for j in range(x.shape[1])])
-        w, _ = dtbtrs(factor, mx, uplo="L", trans="N")
+        w, _ = dtbtrs(factor, mx, uplo="L")
         return w.reshape(len(solved), n, -1)
 
     start = np.linalg.qr(np.random.default_rng(0).standard_normal((n, p)))[0]
@@ -308,7 +339,7 @@ def _eigen_lanczos(
         for _ in range(2):
             w = w - np.swapaxes(zz, -1, -2) @ (zz @ w)
         z = np.linalg.qr(w)[0]
-    x, _ = dtbtrs(factor, ritz.reshape(size, n_modes), uplo="L", trans="T")
+    x, _ = dtbtrs(factor_t, ritz.reshape(size, n_modes), uplo="U")
     x = x.reshape(len(solved), n, n_modes) / np.sqrt(mu)[:, None, :]  # x^T M x = 1
     lam[solved], shapes[solved] = 1.0 / mu, _signed(x)
     done[solved] = converged
@@ -361,14 +392,15 @@ def _eigen_on_mass(k: NDArray, m: NDArray, n_modes: int) -> tuple[NDArray, NDArr
 
 
 def _fractions(model: BladeModel, mass: NDArray, shapes: NDArray) -> NDArray:
-    masks = _group_masks(model)
+    """Kinetic-energy fractions phi_g^H M_gg phi_g / sum_g (...) of the field groups g, M_gg
+    the diagonal block of the group's DOF (gathered by index: the DOF of a group are
+    interleaved along the blade)."""
     parts = []
-    for mask in masks:
-        sub = mass[..., mask[:, None] & mask[None, :]].reshape(
-            (*mass.shape[:-2], mask.sum(), mask.sum())
-        )
-        phi = shapes[..., mask, :]
-        parts.append(np.einsum("...im,...ij,...jm->...m", np.conj(phi), sub, phi).real)
+    for mask in _group_masks(model):
+        idx = np.nonzero(mask)[0]
+        sub = mass[..., idx[:, None], idx[None, :]]
+        phi = shapes[..., idx, :]
+        parts.append(np.sum((np.conj(phi) * (sub @ phi)).real, axis=-2))
     e = np.stack(parts, axis=-1)
     return e / np.sum(e, axis=-1, keepdims=True)
 
@@ -546,7 +578,9 @@ def fan_plot(
     """Rotating natural frequencies over a range of rotor speeds (fan plot).
 
     All speeds are solved together: one batched Newton iteration for the steady states
-    and one batched eigenproblem.
+    and one batched eigenproblem (band Lanczos, :func:`_eigen_lanczos`). Where Newton
+    stops at the point of its last tangent (``steady.newton_system``), the stiffness and
+    mass formed there are the modes' tangents, not assembled again.
 
     Parameters
     ----------
@@ -564,15 +598,21 @@ def fan_plot(
     model = as_model(blade)
     speeds = np.asarray(rotor_speeds, dtype=float).ravel()
     n_modes = min(int(n_modes), model.n_dof)
-    q = newton(model, speeds)[0] if stretch else tension_state(model, speeds)
-    system = _tangents(model, q, speeds, stretch, damping=coriolis)
+    system = None
+    if stretch:
+        q, _, _, system = newton_system(model, speeds, mass=not coriolis)
+    else:
+        q = tension_state(model, speeds)
+    if system is None or coriolis:  # (the Coriolis matrix is not formed by Newton)
+        system = _tangents(model, q, speeds, stretch, damping=coriolis)
+    stiffness, mass = formed(system.stiffness), formed(system.mass)
     if coriolis:
-        freq, _, shapes = _complex_eigen(system.stiffness, system.damping, system.mass, n_modes)
+        freq, _, shapes = _complex_eigen(stiffness, formed(system.damping), mass, n_modes)
         lam = freq**2
     else:
-        lam, shapes = _eigen(system.stiffness, system.mass, n_modes)
+        lam, shapes = _eigen(stiffness, mass, n_modes, structural_bandwidth(model))
     nd, hz, _ = _frequencies(lam, model, speeds)
-    fractions = _fractions(model, system.mass, shapes)
+    fractions = _fractions(model, mass, shapes)
     kinds = tuple(tuple(KINDS[i] for i in row) for row in np.argmax(fractions, axis=-1))
     return FanPlot(
         speeds, hz, nd, kinds, fractions, model.scales.rotor_speed, bool(coriolis), bool(stretch)
