@@ -464,7 +464,8 @@ def unsteady_trim(
     for it in range(1, max_iterations + 1):
         correction = _correction(values, aero.grid)
         new = trim_rotor(rotor, advance_ratio, target, settings,
-                         initial=sol.variable_history[-1], correction=correction)
+                         initial=sol.variable_history[-1], correction=correction,
+                         warm_start=sol)
         change = float(np.abs(new.variable_history[-1] - sol.variable_history[-1]).max())
         history.append(change)
         sol = new

@@ -165,7 +165,8 @@ def peters_he_trim(
         nc = len(states.cosine)
         held_inflow = PetersHeInflow(states, x[:nc], x[nc:], inflow.flow)
         prescribed = replace(held, inflow=cast(Drees, PrescribedInflow(held_inflow)))
-        solution = trim_rotor(rotor, mu, target, prescribed, initial=initial)
+        solution = trim_rotor(rotor, mu, target, prescribed, initial=initial,
+                              warm_start=solution)
         initial = solution.variable_history[-1]
     raise SolutionError(f"Peters–He trim did not settle in {max_iterations} trims "
                         f"(last change {history[-1]:.3g})" if history else

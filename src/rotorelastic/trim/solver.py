@@ -267,6 +267,7 @@ class TrimSolution:
     variable_names: tuple[str, ...]
     residual: NDArray[np.float64]
     response_evaluations: int
+    restart: TrimRestart | None = field(default=None, repr=False, compare=False)
 
     @property
     def inflow(self) -> InducedInflow:
@@ -301,6 +302,19 @@ class LoadCorrection:
 
     modal: Callable[[NDArray], NDArray]
     hub: NDArray
+
+
+@dataclass(frozen=True, eq=False)
+class TrimRestart:
+    """What a trim leaves for a neighbouring one (``trim(..., warm_start=)``): the kept
+    blade response (nodal values, at the trim variables ``x``), its time-FE factorization,
+    the linear responses to the trim variables, and the last (Broyden-updated) Jacobian."""
+
+    x: NDArray[np.float64]
+    nodal: NDArray[np.float64]
+    factor: Any
+    sensitivity: NDArray[np.float64] | None
+    jacobian: NDArray[np.float64] | None
 
 
 class _Problem:
@@ -516,6 +530,7 @@ def trim(
     settings: TrimSettings = TrimSettings(),
     initial: NDArray | None = None,
     correction: LoadCorrection | None = None,
+    warm_start: TrimSolution | None = None,
 ) -> TrimSolution:
     """Trim the rotor (wind tunnel) or the helicopter (propulsive) with its elastic blades.
 
@@ -534,6 +549,11 @@ def trim(
         Loads added to the quasi-steady model's (the blade's modal force and the hub
         coefficients), held fixed during this trim (``stability.unsteady.unsteady_trim``
         iterates them with the Leishman–Beddoes loads).
+    warm_start : TrimSolution, optional
+        A trim of the same rotor, flight and target whose kept blade response, time-FE
+        factorization and Jacobian start this one (a trim with a changed load correction:
+        the first response starts from the neighbour's, and no Jacobian is formed unless
+        the residual grows). Its variables start the trim if ``initial`` is not given.
 
     Returns
     -------
@@ -562,6 +582,11 @@ def trim(
     if problem.moments:
         names = (*names, *_MOMENT_NAMES)
     n_angles = len(_WIND_NAMES) if target.kind is TrimKind.WIND_TUNNEL else 6
+    restart = None if warm_start is None else warm_start.restart
+    if restart is not None and restart.x.shape != (len(names),):
+        restart = None
+    if initial is None and restart is not None:
+        initial = restart.x
     x = (_initial_guess(rotor, mu, target, s.inflow) if initial is None
          else np.asarray(initial, float).copy())
     if initial is None:  # start inside the collective limit, so that a stall shows a history
@@ -608,8 +633,12 @@ def trim(
         problem.sensitivity = sensitivity
         return jac
 
-    ev = evaluate(x)
     jac = None
+    if restart is not None:
+        problem.nodal, problem.x_nodal = restart.nodal, restart.x
+        problem.factor, problem.sensitivity = restart.factor, restart.sensitivity
+        jac = None if restart.jacobian is None else restart.jacobian.copy()
+    ev = evaluate(x)
     refresh = False
     for it in range(s.max_iterations + 1):
         norm = float(np.abs(ev.residual).max())
@@ -625,7 +654,7 @@ def trim(
         if norm <= s.tol:
             LOG.info("trim mu = %.3f converged in %d iterations, %d blade responses", mu, it,
                      problem.count)
-            return _solution(target, mu, x, ev, True, it, history, xs, names, problem)
+            return _solution(target, mu, x, ev, True, it, history, xs, names, problem, jac)
         if it == s.max_iterations:
             break
         if jac is None or refresh or (len(history) > 1 and norm > history[-2]):
@@ -667,8 +696,13 @@ def trim(
                f"trim did not converge in {s.max_iterations} iterations")
 
 
-def _solution(target, mu, x, ev: _Evaluation, converged, it, history, xs, names, problem):
+def _solution(target, mu, x, ev: _Evaluation, converged, it, history, xs, names, problem,
+              jac=None):
     propulsive = target.kind is TrimKind.PROPULSIVE
+    restart = None
+    if problem.nodal is not None and problem.x_nodal is not None:
+        restart = TrimRestart(problem.x_nodal, problem.nodal, problem.factor,
+                              problem.sensitivity, jac)
     controls = Controls(float(x[0]), float(x[1]), float(x[2]))
     return TrimSolution(
         kind=target.kind,
@@ -690,6 +724,7 @@ def _solution(target, mu, x, ev: _Evaluation, converged, it, history, xs, names,
         variable_names=names,
         residual=ev.residual,
         response_evaluations=problem.count,
+        restart=restart,
     )
 
 
