@@ -159,4 +159,13 @@ def test_residual_from_the_expanded_point_inputs_is_the_formed_one(model_rotor):
                     point_inputs=state.point_inputs).residual
     formed = assemble(rotor.beam, state.q, state.qd, None, pitch=state.pitch,
                       tangents=False).residual
-    np.testing.assert_allclose(kept, formed, rtol=0, atol=1e-13 * np.abs(formed).max())
+    modal = formed @ rotor.basis
+    np.testing.assert_allclose(kept @ rotor.basis, modal, rtol=0,
+                               atol=1e-13 * np.abs(modal).max())
+    # the axial rows vanish at the condensed equilibrium: both are round-off of terms of
+    # the size of the rows before the axial solve
+    ax = rotor.beam.axial_dofs
+    q_start = rotor.q0[None, :] + r @ rotor.basis.T
+    terms = np.abs(assemble(rotor.beam, q_start, state.qd, None, pitch=state.pitch,
+                            tangents=False).residual[:, ax]).max()
+    assert max(np.abs(kept[:, ax]).max(), np.abs(formed[:, ax]).max()) < 1e-13 * terms

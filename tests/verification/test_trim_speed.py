@@ -11,7 +11,8 @@
   that forms only the u and u' fields again) is the chord iteration on the full residual,
   and makes the axial rows vanish; its rates and accelerations along a motion
   (``beam.model.axial_motion``, one chord step from the equilibrium to each displaced
-  state) are the differences of the equilibria solved at those states.
+  state) are the differences of the equilibria solved at those states, on the NumPy path
+  and in the compiled instant-by-instant loop, which also gives the NumPy path's fields.
 """
 
 from __future__ import annotations
@@ -126,8 +127,13 @@ def test_axial_equilibrium_is_the_chord_iteration_on_the_full_residual(blade):
     assert np.abs(full[:, ax]).max() <= 1e-12 * scale
 
 
+@pytest.mark.parametrize("path", ["numpy", "compiled"])
 @pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
-def test_axial_motion_is_the_difference_of_solved_equilibria(blade):
+def test_axial_motion_is_the_difference_of_solved_equilibria(blade, path, monkeypatch):
+    if path == "numpy":
+        monkeypatch.setitem(kernels._COMPILED, "axial_motion_points", None)
+    else:
+        assert kernels.compiled("axial_motion_points", 10**6) is not None
     model = discretize(blade)
     q, qd, qdd, pitch = _states(model, 36, 5)
     rng = np.random.default_rng(6)
@@ -143,7 +149,10 @@ def test_axial_motion_is_the_difference_of_solved_equilibria(blade):
     ahead = solved(base + eps * qd, pitch + eps * dp)
     q1, qd1, none = axial_motion(model, q, qd, factor=factor, pitch=pitch, pitch_rate=dp)
     assert none is None
-    np.testing.assert_array_equal(q1, base)
+    if path == "numpy":  # the same iteration
+        np.testing.assert_array_equal(q1, base)
+    else:  # the same iteration, sums in another order
+        np.testing.assert_allclose(q1, base, rtol=0, atol=1e-14 * np.abs(base).max())
     rate = qd[:, ax] + (ahead[:, ax] - (base + eps * qd)[:, ax]) / eps
     # both sides difference round-off over eps (1e-16 |u| / 1e-6 ~ 1e-10 |u|)
     np.testing.assert_allclose(qd1[:, ax], rate, rtol=0, atol=1e-8 * np.abs(rate).max())
@@ -158,3 +167,39 @@ def test_axial_motion_is_the_difference_of_solved_equilibria(blade):
     # round-off over h and over h^2 (1e-16 |u| / 1e-6 for the accelerations)
     np.testing.assert_allclose(qd2[:, ax], rate, rtol=0, atol=1e-11 * np.abs(rate).max())
     np.testing.assert_allclose(qdd2[:, ax], acc, rtol=0, atol=1e-8 * np.abs(acc).max())
+
+
+@pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
+def test_compiled_axial_motion_equals_numpy(blade, monkeypatch):
+    """The compiled loop (``axial_motion_points``) and the NumPy chord iteration: the same
+    equilibrium, rates, accelerations and point fields, to the round-off of their sums
+    (over the difference steps for the rates and accelerations)."""
+    model = discretize(blade)
+    q, qd, qdd, pitch = _states(model, 40, 7)
+    rng = np.random.default_rng(8)
+    dp, ddp = 0.1 * rng.normal(size=40), 0.1 * rng.normal(size=40)
+    factor = _axial_tangent(model)
+    assert kernels.compiled("axial_motion_points", 10**6) is not None
+
+    def both():
+        return (axial_motion(model, q, qd, factor=factor, pitch=pitch, pitch_rate=dp,
+                             with_inputs=True),
+                axial_motion(model, q, qd, qdd, factor=factor, pitch=pitch, pitch_rate=dp,
+                             pitch_acceleration=ddp, step=1e-3))
+
+    (q1, qd1, _, inputs1), (q2, qd2, qdd2) = both()
+    monkeypatch.setitem(kernels._COMPILED, "axial_motion_points", None)
+    (q1n, qd1n, _, inputs1n), (q2n, qd2n, qdd2n) = both()
+
+    def same(a, b, rel):
+        np.testing.assert_allclose(a, b, rtol=0, atol=rel * np.abs(b).max())
+
+    same(q1, q1n, 1e-14)
+    same(q2, q2n, 1e-14)
+    # the rates and accelerations difference the round-off of the rows over the step, as
+    # in the test above (1e-16 |u| / 1e-6: measured 1.4e-9 of the largest forward rate)
+    same(qd1, qd1n, 1e-8)
+    same(qd2, qd2n, 1e-11)
+    same(qdd2, qdd2n, 1e-8)
+    same(inputs1.f, inputs1n.f, 1e-14)
+    same(inputs1.fd, inputs1n.fd, 1e-8)

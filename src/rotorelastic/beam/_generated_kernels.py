@@ -2936,3 +2936,216 @@ def axial_density_points(f, fd, fdd, k, mass, geometry, e, j_f):
         i_geometry += 1
         if i_geometry == geometry.shape[0]:
             i_geometry = 0
+
+
+def axial_motion_points(f, fd, fdd, k, mass, geometry, shift_f, shift_q, shift_pitch,
+                        aint, amap, kinv, cd, ks, qax, tol, max_iterations, steps,
+                        status):
+    """The axial DOF ``qax`` (instants, n_axial) solved per instant by the chord
+    iteration -kinv r_a (r_a: the axial rows, the u and u' components of
+    ``axial_residual_density`` at the points of an instant integrated by ``aint``, plus
+    ``cd`` and the root springs ``ks`` q_a), the u and u' fields of ``f`` kept those of
+    the iterate (``amap``), to a step below ``tol`` (``status`` 1 where
+    ``max_iterations`` did not reach it); then the chord steps of the solution shifted
+    by each (``shift_f``, ``shift_q``, ``shift_pitch``) into ``steps``. The points of an
+    instant are the rows of ``k``; ``fd``, ``fdd``, ``mass`` are tiled."""
+    n_ax = kinv.shape[0]
+    n_pt = k.shape[0]
+    n_shift = shift_q.shape[0]
+    e = np.zeros((1, 2))
+    res = np.zeros(n_ax)
+    du = np.zeros(n_ax)
+    fs = np.zeros((n_pt, f.shape[1]))
+    gs = np.zeros((n_pt, geometry.shape[1]))
+    f_all = f
+    geometry_all = geometry
+    p = 0
+    for i in range(qax.shape[0]):
+        base = i * n_pt
+        iterations = 0
+        shift = -1
+        while True:
+            for j in range(n_pt):
+                for c in range(f_all.shape[1]):
+                    fs[j, c] = f_all[base + j, c]
+                    if shift >= 0:
+                        fs[j, c] += shift_f[shift, base + j, c]
+                for c in range(geometry_all.shape[1]):
+                    gs[j, c] = geometry_all[base + j, c]
+                if shift >= 0:
+                    gs[j, 1] += shift_pitch[shift, i]
+            for a in range(n_ax):
+                qa = qax[i, a]
+                if shift >= 0:
+                    qa += shift_q[shift, i, a]
+                res[a] = cd[i, a] + qa * ks[a]
+            f = fs
+            geometry = gs
+            for j in range(n_pt):
+                i_f = j
+                i_fd = (base + j) % fd.shape[0]
+                i_fdd = (base + j) % fdd.shape[0]
+                i_k = j
+                i_mass = j % mass.shape[0]
+                i_geometry = j
+                u = f[i_f, 0]
+                u_x = f[i_f, 1]
+                vb = f[i_f, 2]
+                vb_x = f[i_f, 3]
+                vb_xx = f[i_f, 4]
+                wb = f[i_f, 5]
+                wb_x = f[i_f, 6]
+                wb_xx = f[i_f, 7]
+                phi = f[i_f, 8]
+                phi_x = f[i_f, 9]
+                vs = f[i_f, 10]
+                vs_x = f[i_f, 11]
+                ws = f[i_f, 12]
+                ws_x = f[i_f, 13]
+                u_t = fd[i_fd, 0]
+                u_x_t = fd[i_fd, 1]
+                vb_t = fd[i_fd, 2]
+                vb_x_t = fd[i_fd, 3]
+                vb_xx_t = fd[i_fd, 4]
+                wb_t = fd[i_fd, 5]
+                wb_x_t = fd[i_fd, 6]
+                wb_xx_t = fd[i_fd, 7]
+                phi_t = fd[i_fd, 8]
+                phi_x_t = fd[i_fd, 9]
+                vs_t = fd[i_fd, 10]
+                vs_x_t = fd[i_fd, 11]
+                ws_t = fd[i_fd, 12]
+                ws_x_t = fd[i_fd, 13]
+                u_tt = fdd[i_fdd, 0]
+                u_x_tt = fdd[i_fdd, 1]
+                vb_tt = fdd[i_fdd, 2]
+                vb_x_tt = fdd[i_fdd, 3]
+                vb_xx_tt = fdd[i_fdd, 4]
+                wb_tt = fdd[i_fdd, 5]
+                wb_x_tt = fdd[i_fdd, 6]
+                wb_xx_tt = fdd[i_fdd, 7]
+                phi_tt = fdd[i_fdd, 8]
+                phi_x_tt = fdd[i_fdd, 9]
+                vs_tt = fdd[i_fdd, 10]
+                vs_x_tt = fdd[i_fdd, 11]
+                ws_tt = fdd[i_fdd, 12]
+                ws_x_tt = fdd[i_fdd, 13]
+                k00 = k[i_k, 0]
+                k01 = k[i_k, 1]
+                k02 = k[i_k, 2]
+                k03 = k[i_k, 3]
+                k04 = k[i_k, 4]
+                k05 = k[i_k, 5]
+                k11 = k[i_k, 6]
+                k12 = k[i_k, 7]
+                k13 = k[i_k, 8]
+                k14 = k[i_k, 9]
+                k15 = k[i_k, 10]
+                k22 = k[i_k, 11]
+                k23 = k[i_k, 12]
+                k24 = k[i_k, 13]
+                k25 = k[i_k, 14]
+                k33 = k[i_k, 15]
+                k34 = k[i_k, 16]
+                k35 = k[i_k, 17]
+                k44 = k[i_k, 18]
+                k45 = k[i_k, 19]
+                k55 = k[i_k, 20]
+                m = mass[i_mass, 0]
+                yc = mass[i_mass, 1]
+                zc = mass[i_mass, 2]
+                i_flap = mass[i_mass, 3]
+                i_lag = mass[i_mass, 4]
+                i_yz = mass[i_mass, 5]
+                x = geometry[i_geometry, 0]
+                theta0 = geometry[i_geometry, 1]
+                omega = geometry[i_geometry, 2]
+                hub = geometry[i_geometry, 3]
+                precone = geometry[i_geometry, 4]
+                t0 = np.cos(precone)
+                t1 = omega*t0
+                t2 = m*t1
+                t3 = np.sin(precone)
+                t4 = t3**2
+                t5 = t0**2
+                t6 = np.cos(vb_x)
+                t7 = phi + theta0
+                t8 = np.sin(t7)
+                t9 = t6*t8
+                t10 = np.sin(wb_x)
+                t11 = np.sin(vb_x)
+                t12 = np.cos(t7)
+                t13 = t11*t12
+                t14 = t10*t13 + t9
+                t15 = t12*t6
+                t16 = t11*t8
+                t17 = t10*t16 - t15
+                t18 = t10*t8
+                t19 = np.cos(wb_x)
+                t20 = t19*t9
+                t21 = t10*t12
+                t22 = t15*t19
+                t23 = t19*t8
+                t24 = t23*t3
+                t25 = t10*t9
+                t26 = t13 + t25
+                t27 = t12*t19
+                t28 = t10*t15
+                t29 = t16 - t28
+                t30 = t27*t3
+                t31 = t0*t29
+                t32 = t19*wb_x_t
+                t33 = t13*t32
+                t34 = t16*t32
+                t35 = -t14
+                t36 = -t26
+                t37 = omega*t36
+                t38 = phi_t*t10
+                t39 = -t27*wb_x_t + t38*t8
+                t40 = phi_t*t19
+                t41 = t13*t19
+                t42 = t28*wb_x_t + t40*t9 + t41*vb_x_t
+                t43 = -t12*t38 - t23*wb_x_t
+                t44 = t16*t19
+                t45 = -t15*t40 + t25*wb_x_t + t44*vb_x_t
+                t46 = phi_t*t14 + t26*vb_x_t + t34
+                t47 = -t17
+                t48 = -t29
+                t49 = phi_t*t47 + t33 + t48*vb_x_t
+                t50 = t10*t8*wb_x_t - t12*t40
+                t51 = phi_t*t48 + t32*t9 + t47*vb_x_t
+                t52 = -t10*t12*wb_x_t - t40*t8
+                t53 = phi_t*t26 + t14*vb_x_t - t15*t32
+                e[p, 0] = m*phi_t*(yc*(t0*(-omega*t35 + t0*t53 - t3*t52) + t3*(t0*t52 + t3*t53)) + zc*(t0*(-omega*t17 + t0*t51 - t3*t50) + t3*(t0*t50 + t3*t51))) + m*phi_tt*(yc*(t0*(-t30 + t31) + t3*(t0*t27 + t29*t3)) + zc*(t0*(t0*t26 + t24) + t3*(-t0*t23 + t26*t3))) + (1/2)*m*u_tt*(2*t4 + 2*t5) + m*vb_x_t*(yc*(t0*(t0*t46 - t37) + t4*t46) + zc*(t0*(-omega*t29 + t0*t49) + t4*t49)) + m*vb_x_tt*(yc*(t17*t4 + t17*t5) + zc*(t14*t4 + t14*t5)) + m*wb_x_t*(yc*(t0*(omega*t44 + t0*t45 - t3*t43) + t3*(t0*t43 + t3*t45)) + zc*(t0*(omega*t41 + t0*t42 - t3*t39) + t3*(t0*t39 + t3*t42))) + m*wb_x_tt*(yc*(t0*(-t0*t20 + t18*t3) + t3*(-t0*t18 - t20*t3)) + zc*(t0*(-t0*t22 + t21*t3) + t3*(-t0*t21 - t22*t3))) - m*(t1*yc*(-omega*t24 + phi_t*t35 + t0*t37 - t34 + t36*vb_x_t) + t1*zc*(-omega*t30 + omega*t31 + phi_t*t17 + t29*vb_x_t - t33)) - t2*vb_t - t2*vs_t - t2*(omega*(hub + t0*(u + x) - t3*(wb + ws)) + vb_t + vs_t)
+                e[p, 1] = k00*(u_x + (1/2)*(vb_x + vs_x)**2 + (1/2)*(wb_x + ws_x)**2) + k01*(t12*vs_x + t8*ws_x) + k02*(t12*ws_x - t8*vs_x) + k03*phi_x + k04*(t12*wb_xx - t8*vb_xx) + k05*(t12*vb_xx + t8*wb_xx)
+                for a in range(n_ax):
+                    res[a] += e[p, 0] * aint[2 * j, a] + e[p, 1] * aint[2 * j + 1, a]
+            largest = 0.0
+            for a in range(n_ax):
+                acc = 0.0
+                for b in range(n_ax):
+                    acc -= kinv[a, b] * res[b]
+                du[a] = acc
+                largest = max(largest, abs(acc))
+            if shift >= 0:
+                for a in range(n_ax):
+                    steps[shift, i, a] = du[a]
+                shift += 1
+                if shift == n_shift:
+                    break
+                continue
+            for a in range(n_ax):
+                qax[i, a] += du[a]
+            for j in range(n_pt):
+                for c in range(2):
+                    acc = 0.0
+                    for a in range(n_ax):
+                        acc += qax[i, a] * amap[a, 2 * j + c]
+                    f_all[base + j, c] = acc
+            iterations += 1
+            if largest <= tol or iterations >= max_iterations:
+                if largest > tol:
+                    status[i] = 1
+                if n_shift == 0:
+                    break
+                shift = 0

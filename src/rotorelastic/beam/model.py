@@ -1082,37 +1082,109 @@ def axial_motion(
     batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
     f_acc = p.fdd
     p = dataclasses.replace(p, fdd=np.zeros((1, p.f.shape[-1])))  # no axial inertia
-    q = _solve_axial_rows(model, batch, p, q, qd, factor, tol, max_iterations)
     ax = model.axial_dofs
     n_ax = len(ax)
-    qd = np.array(np.broadcast_to(np.asarray(qd, dtype=float), q.shape))
-
-    def chord_step(f_shift: NDArray, q_shift: NDArray, pitch_shift: NDArray) -> NDArray:
-        geometry = p.geometry.copy()
-        geometry[..., 1] += np.broadcast_to(pitch_shift, batch)[..., None]
-        trial = dataclasses.replace(p, f=p.f + f_shift, geometry=geometry)
-        res = _axial_rows(model, trial, q + q_shift, qd)
-        return lu_solve(factor, -res.reshape(-1, n_ax).T).T.reshape(res.shape)
-
+    qd_b = np.asarray(qd, dtype=float)
     theta_d = np.asarray(pitch_rate, dtype=float)
+    h = step
     if qdd is None:
-        du = chord_step(step * p.fd, step * qd, step * theta_d)
+        shifts = [(h * p.fd, h * qd_b, h * theta_d)]
+    else:
+        qdd_b = np.asarray(qdd, dtype=float)
+        theta_dd = 0.0 if pitch_acceleration is None else np.asarray(pitch_acceleration, float)
+        shifts = [(sign * h * p.fd + 0.5 * h * h * f_acc, sign * h * qd_b + 0.5 * h * h * qdd_b,
+                   sign * h * theta_d + 0.5 * h * h * theta_dd) for sign in (1.0, -1.0)]
+    kernel = kernels.compiled("axial_motion_points", _count(batch) * p.f.shape[-2])
+    if kernel is not None:
+        q, steps, p = _axial_motion_compiled(kernel, model, batch, p, q, qd_b, factor, tol,
+                                             max_iterations, shifts)
+    else:
+        q = _solve_axial_rows(model, batch, p, q, qd, factor, tol, max_iterations)
+
+        def chord_step(f_shift: NDArray, q_shift: NDArray, pitch_shift: NDArray) -> NDArray:
+            geometry = p.geometry.copy()
+            geometry[..., 1] += np.broadcast_to(pitch_shift, batch)[..., None]
+            trial = dataclasses.replace(p, f=p.f + f_shift, geometry=geometry)
+            res = _axial_rows(model, trial, q + q_shift, qd)
+            return lu_solve(factor, -res.reshape(-1, n_ax).T).T.reshape(res.shape)
+
+        steps = [chord_step(*shift) for shift in shifts]
+    qd = np.array(np.broadcast_to(qd_b, q.shape))
+    if qdd is None:
+        du = steps[0]
         qd[..., ax] += du / step
         if not with_inputs:
             return q, qd, None
         f_shape = (*batch, p.f.shape[-2], len(AXIAL_FIELDS))
         p.fd[..., : len(AXIAL_FIELDS)] += ((du / step) @ model._axial_field_map).reshape(f_shape)
         return q, qd, None, p
-    qdd = np.array(np.broadcast_to(np.asarray(qdd, dtype=float), q.shape))
-    theta_dd = 0.0 if pitch_acceleration is None else np.asarray(pitch_acceleration, float)
-    h = step
-    plus, minus = (chord_step(sign * h * p.fd + 0.5 * h * h * f_acc,
-                              sign * h * qd + 0.5 * h * h * qdd,
-                              sign * h * theta_d + 0.5 * h * h * theta_dd)
-                   for sign in (1.0, -1.0))
+    plus, minus = steps
+    qdd = np.array(np.broadcast_to(qdd_b, q.shape))
     qd[..., ax] += (plus - minus) / (2 * h)
     qdd[..., ax] += (plus + minus) / h**2
     return q, qd, qdd
+
+
+def _count(shape: tuple[int, ...]) -> int:
+    return int(np.prod(shape, dtype=np.int64))
+
+
+_INVERSES: dict[int, tuple[NDArray, NDArray]] = {}
+
+
+def _inverse(factor: tuple) -> NDArray:
+    """K_aa^-1 of LU factors (the last few kept: a rotor's factor is used at every
+    evaluation; the factor is held with its inverse, so that its id names it)."""
+    lu = factor[0]
+    kept = _INVERSES.get(id(lu))
+    if kept is None or kept[0] is not lu:
+        if len(_INVERSES) > 16:
+            _INVERSES.clear()
+        kept = (lu, lu_solve(factor, np.eye(lu.shape[0])))
+        _INVERSES[id(lu)] = kept
+    return kept[1]
+
+
+def _axial_motion_compiled(kernel, model: BladeModel, batch: tuple[int, ...], p: _PointInputs,
+                           q: NDArray, qd: NDArray, factor: tuple, tol: float,
+                           max_iterations: int, shifts: list):
+    """(q, chord steps, point inputs) of :func:`axial_motion` from the compiled
+    instant-by-instant loop (``kernels``' ``axial_motion_points``): the point inputs with
+    the u and u' fields of the solution, as on the NumPy path."""
+    ax = model.axial_dofs
+    n_ax = len(ax)
+    nq, npt, nf = _count(batch), p.f.shape[-2], p.f.shape[-1]
+    q = np.array(np.broadcast_to(np.asarray(q, dtype=float), (*batch, model.n_dof)))
+    flat_q = q.reshape(nq, model.n_dof)
+    scale = max(1.0, float(np.abs(flat_q[:, ax]).max())) if q.size else 1.0
+    if not p.f.flags.c_contiguous:
+        p = dataclasses.replace(p, f=np.ascontiguousarray(p.f))
+    f = p.f.reshape(nq * npt, nf)  # a view: the loop writes the solution's fields into p.f
+
+    def rows(a: NDArray, shape: tuple[int, ...]) -> NDArray:
+        return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), shape))
+
+    shift_f = np.stack([rows(s[0], p.f.shape).reshape(nq * npt, nf) for s in shifts])
+    shift_q = np.stack([rows(s[1], q.shape).reshape(nq, -1)[:, ax] for s in shifts])
+    shift_pitch = np.stack([rows(s[2], batch).reshape(nq) for s in shifts])
+    springs = model.root_springs
+    damping = model.damping_matrix
+    cd = (np.zeros((nq, n_ax)) if damping is None
+          else np.ascontiguousarray(rows(qd, q.shape).reshape(nq, -1) @ damping[ax].T))
+    qax = np.ascontiguousarray(flat_q[:, ax])
+    steps = np.zeros((len(shifts), nq, n_ax))
+    status = np.zeros(nq, dtype=np.int64)
+    kernel(f, rows(p.fd, p.fd.shape).reshape(-1, nf), rows(p.fdd, p.fdd.shape).reshape(-1, nf),
+           rows(p.stiffness, p.stiffness.shape), rows(p.mass, p.mass.shape),
+           rows(p.geometry, (*batch, *p.geometry.shape[-2:])).reshape(nq * npt, -1),
+           shift_f, shift_q, shift_pitch, model._axial_integration, model._axial_field_map,
+           _inverse(factor), cd,
+           np.zeros(n_ax) if springs is None else np.ascontiguousarray(springs[ax]),
+           qax, tol * scale, max_iterations, steps, status)
+    if status.any():
+        raise SolutionError("axial equilibrium of the blade did not converge")
+    flat_q[:, ax] = qax
+    return q, [steps[k].reshape(*batch, n_ax) for k in range(len(shifts))], p
 
 
 def _solve_axial_rows(model: BladeModel, batch: tuple[int, ...], p: _PointInputs, q: NDArray,
