@@ -7,6 +7,8 @@
   the generated NumPy function.
 * The axial rows of the stiffness from the u and u' rows of the density's Jacobian
   (``beam.model.axial_stiffness``) are those of the full stiffness.
+* The tangents projected element by element (``beam.assemble(..., projection=)``) are
+  the projections of the full ones.
 * The condensed axial equilibrium (``beam.model.axial_equilibrium``, a chord iteration
   that forms only the u and u' fields again) is the chord iteration on the full residual,
   and makes the axial rows vanish; its rates and accelerations along a motion
@@ -203,3 +205,18 @@ def test_compiled_axial_motion_equals_numpy(blade, monkeypatch):
     same(qdd2, qdd2n, 1e-8)
     same(inputs1.f, inputs1n.f, 1e-14)
     same(inputs1.fd, inputs1n.fd, 1e-8)
+
+
+@pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
+def test_projected_tangents_are_the_projection_of_the_full_ones(blade):
+    """``assemble(..., projection=B)`` (element by element, the tangents' condensation)
+    gives B^T K B and B^T C B of the full matrices, root springs and damping included."""
+    model = discretize(blade)
+    q, qd, _, pitch = _states(model, 5, 9)
+    b = np.random.default_rng(10).normal(size=(model.n_dof, 7))
+    zero = np.zeros_like(q)
+    full = assemble(model, q, qd, zero, pitch=pitch, mass_matrix=False)
+    reduced = assemble(model, q, qd, zero, pitch=pitch, mass_matrix=False, projection=b)
+    for ours, matrix in ((reduced.stiffness, full.stiffness), (reduced.damping, full.damping)):
+        want = b.T @ formed(matrix) @ b
+        np.testing.assert_allclose(ours, want, rtol=0, atol=1e-12 * np.abs(want).max())

@@ -495,6 +495,14 @@ class BladeModel:
         out = (self._gather.T @ flat.reshape(-1, flat.shape[-1]).T).T
         return out.reshape((*ve.shape[:-2], self.n_dof))
 
+    def project_matrix(self, me: NDArray, basis: NDArray) -> NDArray:
+        """B^T M B (..., m, m) of the global matrix M that the element matrices
+        (..., n_elements, d, d) of :meth:`integrate_matrix` sum to, for B (n_dof, m):
+        element by element, sum_e B_e^T M_e B_e, without forming M."""
+        idx = self.element_dofs[:, self._matrix_dofs]
+        b_e = np.where((idx >= 0)[..., None], np.asarray(basis, dtype=float)[idx], 0.0)
+        return np.matmul(np.swapaxes(b_e, -1, -2), me @ b_e).sum(axis=-3)
+
     def scatter_matrix(self, me: NDArray) -> NDArray:
         """Sum element matrices (..., n_elements, d, d) of :meth:`integrate_matrix` into
         (..., n_dof, n_dof)."""
@@ -820,6 +828,7 @@ def assemble(
     damping: bool = True,
     mass_matrix: bool = True,
     point_inputs: object | None = None,
+    projection: NDArray | None = None,
 ) -> BeamSystem:
     """Nonlinear residual and exact tangents of the blade at a state.
 
@@ -854,6 +863,9 @@ def assemble(
     point_inputs : object, optional
         The fields and geometry at the Gauss points of exactly this (q, qd, qdd, pitch),
         as :func:`axial_motion` returns them (``with_inputs``): not formed again.
+    projection : ndarray (n_dof, m), optional
+        Return the matrices projected on its columns, B^T K B (..., m, m), formed element
+        by element (a reduced tangent without the n_dof x n_dof matrices).
 
     Returns
     -------
@@ -925,6 +937,8 @@ def assemble(
             pm = np.swapaxes(sp_, -1, -2) @ j[..., n_g:, :, :] @ sp_
             for k, el in enumerate(model.point_element):
                 me[..., el, :, :] += pm[..., k, :, :]
+        if projection is not None:
+            return model.project_matrix(me, projection)
         return model.scatter_matrix(me)
 
     mats = [
@@ -933,16 +947,17 @@ def assemble(
                           (j_fdd, rates and mass_matrix))
     ]
     k_s = model.root_springs
+    b = projection
     if k_s is not None:
         residual = residual + q * k_s
         if mats[0] is not None:
-            mats[0] = mats[0] + np.diag(k_s)
+            mats[0] = mats[0] + (np.diag(k_s) if b is None else b.T @ (k_s[:, None] * b))
     c_s = model.damping_matrix
     if c_s is not None:
         if not at_rest:
             residual = residual + qd @ c_s.T
         if mats[1] is not None:
-            mats[1] = mats[1] + c_s
+            mats[1] = mats[1] + (c_s if b is None else b.T @ c_s @ b)
     if load is not None:
         residual = residual - load
     w = np.concatenate([model.weights.ravel(), np.ones(npt)])

@@ -52,23 +52,37 @@ FloatArray = NDArray[np.float64]
 
 
 def _condensation(rotor: RotorModel, controls: Controls, state: BladeState, step: float = 1e-6):
-    """Structural tangents and the linearized axial condensation at the instants.
+    """Modal structural tangents and the linearized axial condensation at the instants.
 
-    Returns K, C (nq, nd, nd) and the physical directions of a unit modal perturbation:
-    ``g_q`` (dq per dr), ``e_d`` (dq per dr'), ``w_q`` (dq' per dr) with dq' per dr' =
-    ``g_q``. The axial rate of the seam is the derivative of the condensed axial solution
-    along the motion, q_a' = Da[q_na', theta']; its variation with dr needs the rate of
-    the tangent along the motion, formed by central differences of two more tangents.
-    With ``AxialTreatment.MODAL`` the maps are Phi, 0 and 0.
+    Returns the modal tangents Phi^T (K G_q + C W_q), Phi^T (C G_q + K E_d) (nq, n, n) and
+    the physical directions of a unit modal perturbation: ``g_q`` (dq per dr), ``e_d``
+    (dq per dr'), ``w_q`` (dq' per dr) with dq' per dr' = ``g_q``. The beam's stiffness
+    and Coriolis matrices enter projected on [Phi, E_a] (E_a: the axial DOF), element by
+    element (``beam.assemble(..., projection=)``): the blocks Phi^T K Phi, Phi^T K E_a,
+    E_a^T K Phi and K_aa are all that the condensation and the modal tangents need. The
+    axial rate of the seam is the derivative of the condensed axial solution along the
+    motion, q_a' = Da[q_na', theta']; its variation with dr needs the rate of the axial
+    rows of the tangent along the motion, formed by central differences of two more
+    (axial-row) tangents. With ``AxialTreatment.MODAL`` the maps are Phi, 0 and 0.
     """
     ax = rotor.axial
     zero = np.zeros_like(state.q)
-    sys = assemble(rotor.beam, state.q, state.qd, zero, pitch=state.pitch, mass_matrix=False)
-    k, c = formed(sys.stiffness), formed(sys.damping)
     phi = rotor.basis
+    n = phi.shape[1]
     if rotor.axial_treatment is AxialTreatment.MODAL:
+        sys = assemble(rotor.beam, state.q, state.qd, zero, pitch=state.pitch,
+                       mass_matrix=False, projection=phi)
         g_q = np.broadcast_to(phi, (len(state.psi), *phi.shape)).copy()
-        return k, c, g_q, np.zeros_like(g_q), np.zeros_like(g_q)
+        zero_map = np.zeros_like(g_q)
+        return formed(sys.stiffness), formed(sys.damping), g_q, zero_map, zero_map.copy()
+    axial = np.nonzero(ax)[0]
+    unit = np.zeros((phi.shape[0], len(axial)))
+    unit[axial, np.arange(len(axial))] = 1.0
+    sys = assemble(rotor.beam, state.q, state.qd, zero, pitch=state.pitch, mass_matrix=False,
+                   projection=np.concatenate([phi, unit], axis=1))
+    k, c = formed(sys.stiffness), formed(sys.damping)  # (nq, n + n_a, n + n_a)
+    k_pa, k_ap, k_aa = k[:, :n, n:], k[:, n:, :n], k[:, n:, n:]
+    c_pa, c_ap = c[:, :n, n:], c[:, n:, :n]
     theta_d = controls.pitch_rate(state.psi)
     # the axial rows of the stiffness ahead and behind along the motion (beam.model.
     # axial_stiffness: the rows alone, from the u and u' rows of the density's Jacobian)
@@ -76,16 +90,18 @@ def _condensation(rotor: RotorModel, controls: Controls, state: BladeState, step
                                      zero, pitch=state.pitch + sign * step * theta_d)
                      for sign in (1.0, -1.0))
     dk_a = (ahead - behind) / (2 * step)
-    k_aa = k[:, ax][:, :, ax]
-    t_q = -np.linalg.solve(k_aa, k[:, ax, :] @ phi)  # (nq, nax, n)
-    t_d = -np.linalg.solve(k_aa, c[:, ax, :] @ phi)
+    t_q = -np.linalg.solve(k_aa, k_ap)  # (nq, nax, n)
+    t_d = -np.linalg.solve(k_aa, c_ap)
+    w_a = -np.linalg.solve(k_aa, dk_a @ phi + dk_a[:, :, ax] @ t_q)
     g_q = np.broadcast_to(phi, (len(state.psi), *phi.shape)).copy()
     g_q[:, ax, :] += t_q
     e_d = np.zeros_like(g_q)
     e_d[:, ax, :] = t_d
     w_q = np.zeros_like(g_q)
-    w_q[:, ax, :] = -np.linalg.solve(k_aa, dk_a @ g_q)
-    return k, c, g_q, e_d, w_q
+    w_q[:, ax, :] = w_a
+    k_s = k[:, :n, :n] + k_pa @ t_q + c_pa @ w_a
+    c_s = c[:, :n, :n] + c_pa @ t_q + k_pa @ t_d
+    return k_s, c_s, g_q, e_d, w_q
 
 
 def structural_tangents(rotor: RotorModel, controls: Controls, psi: NDArray, r: NDArray,
@@ -100,10 +116,7 @@ def structural_tangents(rotor: RotorModel, controls: Controls, psi: NDArray, r: 
     psi = np.atleast_1d(np.asarray(psi, float))
     r, rd = np.atleast_2d(r), np.atleast_2d(rd)
     state = expand(rotor, controls, psi, r, rd)
-    k, c, g_q, e_d, w_q = _condensation(rotor, controls, state)
-    phi_t = rotor.basis.T
-    k_s = phi_t @ (k @ g_q + c @ w_q)
-    c_s = phi_t @ (c @ g_q + k @ e_d)
+    k_s, c_s, g_q, e_d, w_q = _condensation(rotor, controls, state)
     return psi, r, rd, state, k_s, c_s, g_q, e_d, w_q
 
 
