@@ -7,6 +7,12 @@ per point in a loop, are compiled by Numba (``_generated_kernels.py``, produced 
 it); compilation is cached on disk, so only the first process that uses a kernel pays for
 it. Without Numba, or with ``ROTORELASTIC_NUMBA=0`` in the environment, the NumPy path
 runs; the two agree to round-off (``tests/verification/test_beam_kernels.py``).
+
+An input with fewer rows than the batch has points (the section constants of the Gauss
+points, zero rates) is read tiled, row p % rows, instead of being broadcast and copied to
+every instant. The module also holds ``axial_motion_points``, the condensed axial chord
+iteration and its chord steps instant by instant with the axial density body inlined
+(``beam.model.axial_motion``; ``tests/verification/test_trim_speed.py``).
 """
 
 from __future__ import annotations

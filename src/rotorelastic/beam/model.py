@@ -1093,6 +1093,10 @@ def axial_motion(
     ``with_inputs`` (without ``qdd``): a fourth item, the point inputs of the returned
     (q, q', zero accelerations) for :func:`assemble` (``point_inputs``), the fields of the
     solution updated rather than formed again.
+
+    Where the compiled kernels run (``beam.kernels``), the iteration and the chord steps
+    are one loop over the instants (``axial_motion_points``): the same iteration with the
+    sums in another order, equal to round-off.
     """
     batch, p = _point_inputs(model, q, qd, qdd, rotor_speed, pitch)
     f_acc = p.fdd
