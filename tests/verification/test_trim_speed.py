@@ -220,3 +220,17 @@ def test_projected_tangents_are_the_projection_of_the_full_ones(blade):
     for ours, matrix in ((reduced.stiffness, full.stiffness), (reduced.damping, full.damping)):
         want = b.T @ formed(matrix) @ b
         np.testing.assert_allclose(ours, want, rtol=0, atol=1e-12 * np.abs(want).max())
+
+
+@pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
+def test_fields_element_by_element_are_the_dense_map(blade):
+    """``BladeModel.fields`` of a batch (each element's DOF times its shape functions) is
+    the dense field map's product, bit for bit on these batches (the same nonzero terms);
+    one state takes the dense product itself."""
+    model = discretize(blade)
+    rng = np.random.default_rng(11)
+    for shape in ((36,), (3, 12), (1,)):
+        q = 1e-2 * rng.normal(size=(*shape, model.n_dof))
+        dense = (q.reshape(-1, model.n_dof) @ model._field_map).reshape(model.fields(q).shape)
+        np.testing.assert_allclose(model.fields(q), dense, rtol=0,
+                                   atol=1e-15 * np.abs(dense).max())

@@ -386,11 +386,31 @@ class BladeModel:
         return flat.reshape((*q.shape[:-1], self.n_elements, N_ELEMENT_DOFS))
 
     def fields(self, q: NDArray) -> NDArray:
-        """Field quantities (..., n_elements, n_gauss, 14) at the Gauss points."""
+        """Field quantities (..., n_elements, n_gauss, 14) at the Gauss points: each
+        element's DOF gathered (zero where constrained) times its shape functions, one
+        batched product over the elements (a quarter of the work of the dense
+        ``_field_map``, the same sums)."""
         q = np.asarray(q, dtype=float)
         ne, ng, nf, _ = self.shape.shape
-        flat = q.reshape(-1, self.n_dof) @ self._field_map
-        return flat.reshape((*q.shape[:-1], ne, ng, nf))
+        flat = q.reshape(-1, self.n_dof)
+        if len(flat) < 2:  # one state: the dense product (its sums, the modes' fields)
+            return (flat @ self._field_map).reshape((*q.shape[:-1], ne, ng, nf))
+        padded = np.concatenate([flat, np.zeros((len(flat), 1))], axis=1)
+        per_element = np.matmul(padded[:, self._element_index].transpose(1, 0, 2),
+                                self._element_shape)  # (ne, batch, ng * nf)
+        return per_element.transpose(1, 0, 2).reshape((*q.shape[:-1], ne, ng, nf))
+
+    @cached_property
+    def _element_index(self) -> NDArray[np.intp]:
+        """The free DOF of each element's 23 (n_elements, 23); n_dof (a zero appended to
+        q) where the element DOF is constrained."""
+        return np.where(self.element_dofs >= 0, self.element_dofs, self.n_dof)
+
+    @cached_property
+    def _element_shape(self) -> NDArray:
+        """S^T of each element: (n_elements, 23, n_gauss * 14)."""
+        ne, nd = self.shape.shape[0], self.shape.shape[3]
+        return np.ascontiguousarray(np.transpose(self.shape, (0, 3, 1, 2)).reshape(ne, nd, -1))
 
     @cached_property
     def _field_map(self) -> NDArray:
