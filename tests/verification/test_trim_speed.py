@@ -15,6 +15,8 @@
   (``beam.model.axial_motion``, one chord step from the equilibrium to each displaced
   state) are the differences of the equilibria solved at those states, on the NumPy path
   and in the compiled instant-by-instant loop, which also gives the NumPy path's fields.
+* The fields formed element by element are the dense field map's.
+* A trim warm-started from a neighbour's restart is the cold trim.
 """
 
 from __future__ import annotations
@@ -234,3 +236,27 @@ def test_fields_element_by_element_are_the_dense_map(blade):
         dense = (q.reshape(-1, model.n_dof) @ model._field_map).reshape(model.fields(q).shape)
         np.testing.assert_allclose(model.fields(q), dense, rtol=0,
                                    atol=1e-15 * np.abs(dense).max())
+
+
+def test_warm_started_trim_is_the_cold_trim():
+    """A trim started from a neighbour's restart (``trim(..., warm_start=)``) converges to
+    the cold trim's variables to the trim tolerance, with fewer blade responses; a restart
+    of another time mesh is not used."""
+    from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.response.timefe import TimeMesh
+    from rotorelastic.study.analyses import stability_rotor
+    from rotorelastic.trim import PropulsiveTrim, trim
+    from rotorelastic.trim.solver import TrimSettings
+
+    case = load_case_data({"preset": "model_rotor"})
+    rotor, vehicle = stability_rotor(case), build_vehicle(case)
+    first = trim(rotor, 0.2, PropulsiveTrim(vehicle, 0.08))
+    assert first.restart is not None
+    cold = trim(rotor, 0.2, PropulsiveTrim(vehicle, 0.082))
+    warm = trim(rotor, 0.2, PropulsiveTrim(vehicle, 0.082), warm_start=first)
+    assert warm.converged and warm.response_evaluations < cold.response_evaluations
+    np.testing.assert_allclose(warm.variable_history[-1], cold.variable_history[-1], rtol=0,
+                               atol=1e-7)
+    other = TrimSettings(mesh=TimeMesh(elements=8))
+    ignored = trim(rotor, 0.2, PropulsiveTrim(vehicle, 0.082), other, warm_start=first)
+    assert ignored.converged

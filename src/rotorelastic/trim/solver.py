@@ -583,8 +583,10 @@ def trim(
         names = (*names, *_MOMENT_NAMES)
     n_angles = len(_WIND_NAMES) if target.kind is TrimKind.WIND_TUNNEL else 6
     restart = None if warm_start is None else warm_start.restart
-    if restart is not None and restart.x.shape != (len(names),):
-        restart = None
+    if restart is not None and (
+            restart.x.shape != (len(names),)
+            or restart.nodal.shape != (s.mesh.nodes_per_period, rotor.n_modes)):
+        restart = None  # another layout of variables, another rotor or time mesh
     if initial is None and restart is not None:
         initial = restart.x
     x = (_initial_guess(rotor, mu, target, s.inflow) if initial is None
