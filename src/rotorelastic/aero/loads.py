@@ -67,7 +67,9 @@ from rotorelastic.frames import undeformed_to_rotating
 
 FloatArray = NDArray[np.float64]
 
-_SPEED_FLOOR = 1e-12  # rotor._aero_kernel.SPEED_FLOOR likewise
+SPEED_FLOOR = 1e-12
+"""Relative air speed below which a section carries no load direction (the loads'
+floor of 1 / U; the compiled rotor loads read it too)."""
 
 
 @dataclass(frozen=True)
@@ -163,7 +165,7 @@ def _forward(kin: SectionKinematics, geom: SectionGeometry) -> _Forward:
         pitch_rate=sign * kin.pitch_rate,
         pitch_acceleration=sign * kin.pitch_acceleration,
         elastic_axis=np.where(rev, 1.0 - xea, xea),
-        speed=np.maximum(kin.speed, _SPEED_FLOOR),
+        speed=np.maximum(kin.speed, SPEED_FLOOR),
         chord=np.broadcast_to(np.asarray(geom.chord, float), shape),
         normal_wash_rate=kin.normal_wash_rate,
         mach=kin.mach,
@@ -208,7 +210,7 @@ def _assemble(
     lift = qdyn * c * cl
     drag = qdyn * c * cd
     moment = qdyn * c * c * cm
-    inv_u = np.where(u > _SPEED_FLOOR, 1.0 / np.maximum(u, _SPEED_FLOOR), 0.0)
+    inv_u = np.where(u > SPEED_FLOOR, 1.0 / np.maximum(u, SPEED_FLOOR), 0.0)
     f_eta = (-lift * kin.u_p - drag * kin.u_t) * inv_u
     f_zeta = (lift * kin.u_t - drag * kin.u_p) * inv_u
     f_xi = 0.5 * geom.air_density * c * cd * u * kin.u_r

@@ -185,16 +185,25 @@ def _axial_motion_source(generated: str) -> list[str]:
     ]
 
 
-def _load_compiled(name: str):
+def jit():
+    """The package's Numba decorator (cached on disk, no GIL), or None when Numba is not
+    installed or ``ROTORELASTIC_NUMBA=0`` switches it off."""
     if os.environ.get("ROTORELASTIC_NUMBA", "1") == "0":
         return None
     try:
         import numba
     except ImportError:
         return None
+    return numba.njit(cache=True, nogil=True)
+
+
+def _load_compiled(name: str):
+    decorate = jit()
+    if decorate is None:
+        return None
     from rotorelastic.beam import _generated_kernels
 
-    return numba.njit(cache=True, nogil=True)(getattr(_generated_kernels, name))
+    return decorate(getattr(_generated_kernels, name))
 
 
 _COMPILED: dict[str, object] = {}
@@ -220,8 +229,14 @@ def compiled_residual():
     return compiled("residual_density_points")
 
 
-def _count(shape: tuple[int, ...]) -> int:
+def count(shape: tuple[int, ...]) -> int:
+    """Number of points of a batch shape."""
     return int(np.prod(shape, dtype=np.int64))
+
+
+def contiguous(a: NDArray, shape: tuple[int, ...]) -> NDArray:
+    """``a`` broadcast to ``shape`` as a C-contiguous float array (a kernel argument)."""
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), shape))
 
 
 def _flat(shape: tuple[int, ...], a: NDArray) -> NDArray:
@@ -248,11 +263,11 @@ def _run(kernel_name: str, fallback, outputs: tuple[tuple[int, ...], ...], *inpu
     available (inputs broadcast against each other, the last axis their entries; the
     outputs of the shapes ``outputs`` at a point)."""
     shape = np.broadcast_shapes(*(a.shape[:-1] for a in inputs))
-    count = _count(shape)
-    kernel = compiled(kernel_name, count)
+    points = count(shape)
+    kernel = compiled(kernel_name, points)
     if kernel is None:
         return fallback(*inputs)
-    outs = [np.zeros((count, *s)) for s in outputs]
+    outs = [np.zeros((points, *s)) for s in outputs]
     kernel(*(_flat(shape, a) for a in inputs), *outs)
     shaped = tuple(o.reshape((*shape, *s)) for o, s in zip(outs, outputs, strict=True))
     return shaped if len(shaped) > 1 else shaped[0]

@@ -1133,7 +1133,7 @@ def axial_motion(
         theta_dd = 0.0 if pitch_acceleration is None else np.asarray(pitch_acceleration, float)
         shifts = [(sign * h * p.fd + 0.5 * h * h * f_acc, sign * h * qd_b + 0.5 * h * h * qdd_b,
                    sign * h * theta_d + 0.5 * h * h * theta_dd) for sign in (1.0, -1.0)]
-    kernel = kernels.compiled("axial_motion_points", _count(batch) * p.f.shape[-2])
+    kernel = kernels.compiled("axial_motion_points", kernels.count(batch) * p.f.shape[-2])
     if kernel is not None:
         q, steps, p = _axial_motion_compiled(kernel, model, batch, p, q, qd_b, factor, tol,
                                              max_iterations, shifts)
@@ -1164,10 +1164,6 @@ def axial_motion(
     return q, qd, qdd
 
 
-def _count(shape: tuple[int, ...]) -> int:
-    return int(np.prod(shape, dtype=np.int64))
-
-
 _INVERSES: dict[int, tuple[NDArray, NDArray]] = {}
 
 
@@ -1192,16 +1188,14 @@ def _axial_motion_compiled(kernel, model: BladeModel, batch: tuple[int, ...], p:
     the u and u' fields of the solution, as on the NumPy path."""
     ax = model.axial_dofs
     n_ax = len(ax)
-    nq, npt, nf = _count(batch), p.f.shape[-2], p.f.shape[-1]
+    nq, npt, nf = kernels.count(batch), p.f.shape[-2], p.f.shape[-1]
     q = np.array(np.broadcast_to(np.asarray(q, dtype=float), (*batch, model.n_dof)))
     flat_q = q.reshape(nq, model.n_dof)
     scale = max(1.0, float(np.abs(flat_q[:, ax]).max())) if q.size else 1.0
     if not p.f.flags.c_contiguous:
         p = dataclasses.replace(p, f=np.ascontiguousarray(p.f))
     f = p.f.reshape(nq * npt, nf)  # a view: the loop writes the solution's fields into p.f
-
-    def rows(a: NDArray, shape: tuple[int, ...]) -> NDArray:
-        return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), shape))
+    rows = kernels.contiguous
 
     shift_f = np.stack([rows(s[0], p.f.shape).reshape(nq * npt, nf) for s in shifts])
     shift_q = np.stack([rows(s[1], q.shape).reshape(nq, -1)[:, ax] for s in shifts])

@@ -22,9 +22,10 @@ Per-instant inputs are (nq,), per-station inputs (m,), per-point inputs (nq m, k
 from __future__ import annotations
 
 import math
-import os
 
 import numpy as np
+
+from rotorelastic.aero.loads import SPEED_FLOOR
 
 KINEMATICS = ("u_t", "u_p", "u_r", "speed", "inflow_angle", "alpha", "chordwise_velocity",
               "normal_wash", "normal_wash_rate", "pitch", "pitch_rate", "pitch_acceleration",
@@ -37,7 +38,6 @@ _K = {name: i for i, name in enumerate(KINEMATICS)}
 LOADS = ("lift", "drag", "moment", "cl", "cd", "cm", "alpha_effective")
 """Rows of the second loop's output: the scalar ``SectionLoads`` fields."""
 
-SPEED_FLOOR = 1e-12  # as aero.loads
 
 
 def kinematics_points(s, sd, sdd, origin, tp, builtin, chord, xea, psi, pitch, pitch_rate,
@@ -215,11 +215,9 @@ def compiled(points: int):
 
 
 def _load():
-    if os.environ.get("ROTORELASTIC_NUMBA", "1") == "0":
+    from rotorelastic.beam.kernels import jit
+
+    decorate = jit()
+    if decorate is None:
         return None
-    try:
-        import numba
-    except ImportError:
-        return None
-    jit = numba.njit(cache=True, nogil=True)
-    return jit(kinematics_points), jit(loads_points)
+    return decorate(kinematics_points), decorate(loads_points)

@@ -62,6 +62,7 @@ from rotorelastic.aero.kinematics import check_flight
 from rotorelastic.aero.loads import reversed_slope_factor
 from rotorelastic.beam import Blade, BladeModel, assemble, discretize
 from rotorelastic.beam.derive import FIELDS
+from rotorelastic.beam.kernels import contiguous
 from rotorelastic.beam.model import axial_motion, formed
 from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.frames import rotating_to_hub, undeformed_to_rotating
@@ -686,8 +687,7 @@ def _compiled_aero_loads(loops, rotor: RotorModel, controls: Controls, flight: F
     n, m = int(np.prod(batch)), model.weights.size
     chord = np.ascontiguousarray(rotor.section_chord, dtype=float).ravel()
     xea = np.ascontiguousarray(rotor.section_elastic_axis, dtype=float).ravel()
-    lam = np.ascontiguousarray(np.broadcast_to(
-        flight.advance_ratio * np.tan(flight.shaft_tilt) + induced, batch)).ravel()
+    lam = contiguous(flight.advance_ratio * np.tan(flight.shaft_tilt) + induced, batch).ravel()
     kin = np.empty((len(_aero_kernel.KINEMATICS), n))
     rot = np.empty((n, 3, 3))
     rates = (controls.pitch_rate(state.psi), controls.pitch_acceleration(state.psi))
@@ -696,8 +696,7 @@ def _compiled_aero_loads(loops, rotor: RotorModel, controls: Controls, flight: F
         else sdd.reshape(n, 6), np.ascontiguousarray(origin).reshape(m, 3), tp,
         np.ascontiguousarray(model.geometry[:, 1]), chord, xea, state.psi,
         np.asarray(state.pitch, dtype=float),
-        *(np.ascontiguousarray(np.broadcast_to(a, state.psi.shape), dtype=float)
-          for a in rates),
+        *(contiguous(a, state.psi.shape) for a in rates),
         lam, float(flight.advance_ratio), float(rotor.speed_of_sound),
         aero.three_quarter_chord, kin, rot)
     k = {name: kin[i].reshape(batch) for i, name in enumerate(_aero_kernel.KINEMATICS)}
@@ -710,7 +709,7 @@ def _compiled_aero_loads(loops, rotor: RotorModel, controls: Controls, flight: F
     assert rotor.aero_weight is not None
 
     def flat(a: NDArray, shape: tuple[int, ...] = batch) -> NDArray:
-        return np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float).ravel()
+        return contiguous(a, shape).ravel()
 
     out = np.empty((len(_aero_kernel.LOADS), n))
     f_sec, f_rot = np.empty((n, 3)), np.empty((n, 3))
