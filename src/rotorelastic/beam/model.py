@@ -1049,6 +1049,15 @@ def axial_stiffness(
     return rows
 
 
+AXIAL_TOLERANCE = 1e-12
+"""Largest chord step of the condensed axial iteration at convergence, relative to
+max(1, |u|_max) of the start."""
+AXIAL_MAX_ITERATIONS = 25
+AXIAL_MOTION_STEP = 1e-6
+"""Step along the motion of the forward difference that gives the condensed axial DOF's
+rates (:func:`axial_motion` without accelerations)."""
+
+
 def axial_equilibrium(
     model: BladeModel,
     q: NDArray,
@@ -1058,8 +1067,8 @@ def axial_equilibrium(
     factor: tuple,
     rotor_speed: float | NDArray | None = None,
     pitch: float | NDArray | None = None,
-    tol: float = 1e-12,
-    max_iterations: int = 25,
+    tol: float = AXIAL_TOLERANCE,
+    max_iterations: int = AXIAL_MAX_ITERATIONS,
 ) -> NDArray:
     """q (..., n_dof) with its axial DOF made to solve their equilibrium, the axial rows
     of the residual (:func:`axial_residual`) zero, the other DOF and the rates held.
@@ -1092,9 +1101,9 @@ def axial_motion(
     pitch_rate: NDArray,
     pitch_acceleration: NDArray | None = None,
     rotor_speed: float | NDArray | None = None,
-    tol: float = 1e-12,
-    max_iterations: int = 25,
-    step: float = 1e-6,
+    tol: float = AXIAL_TOLERANCE,
+    max_iterations: int = AXIAL_MAX_ITERATIONS,
+    step: float = AXIAL_MOTION_STEP,
     with_inputs: bool = False,
 ) -> tuple:
     """The axial DOF in equilibrium and their rates (and accelerations) along a motion.
@@ -1167,7 +1176,7 @@ def axial_motion(
 _INVERSES: dict[int, tuple[NDArray, NDArray]] = {}
 
 
-def _inverse(factor: tuple) -> NDArray:
+def axial_inverse(factor: tuple) -> NDArray:
     """K_aa^-1 of LU factors (the last few kept: a rotor's factor is used at every
     evaluation; the factor is held with its inverse, so that its id names it)."""
     lu = factor[0]
@@ -1211,7 +1220,7 @@ def _axial_motion_compiled(kernel, model: BladeModel, batch: tuple[int, ...], p:
            rows(p.stiffness, p.stiffness.shape), rows(p.mass, p.mass.shape),
            rows(p.geometry, (*batch, *p.geometry.shape[-2:])).reshape(nq * npt, -1),
            shift_f, shift_q, shift_pitch, model._axial_integration, model._axial_field_map,
-           _inverse(factor), cd,
+           axial_inverse(factor), cd,
            np.zeros(n_ax) if springs is None else np.ascontiguousarray(springs[ax]),
            qax, tol * scale, max_iterations, steps, status)
     if status.any():

@@ -69,7 +69,7 @@ from rotorelastic.frames import rotating_to_hub, undeformed_to_rotating
 from rotorelastic.inflow.drees import InducedInflow
 from rotorelastic.inflow.tiploss import prandtl_tip_loss
 from rotorelastic.modes import ModeKind, Modes, rotating_modes, steady_state
-from rotorelastic.rotor import _aero_kernel
+from rotorelastic.rotor import _aero_kernel, _compiled_residual
 
 _F = {name: i for i, name in enumerate(FIELDS)}
 
@@ -830,9 +830,19 @@ def _modal_residual(rotor, controls, flight, psi, r, rd, axial_guess=None):
 def modal_force(
     rotor: RotorModel, controls: Controls, flight: Flight
 ) -> Callable[[NDArray, NDArray, NDArray], NDArray]:
-    """g(psi, r, r') of the modal equations Mbar r'' + g = 0, batched over instants."""
+    """g(psi, r, r') of the modal equations Mbar r'' + g = 0, batched over instants.
+
+    Where the compiled kernels serve a quasi-steady rotor, g runs them on the state alone,
+    the arrays of the rotor, the condition and the instants formed once
+    (``rotor._compiled_residual``); the same g to round-off.
+    """
+    fast = _compiled_residual.compiled_modal_force(rotor, controls, flight, _LOAD_SLOTS)
 
     def g(psi: NDArray, r: NDArray, rd: NDArray) -> NDArray:
+        if fast is not None:
+            out = fast(psi, r, rd)
+            if out is not None:
+                return out
         return _modal_residual(rotor, controls, flight, psi, r, rd)[0]
 
     return g

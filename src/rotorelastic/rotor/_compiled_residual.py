@@ -1,0 +1,218 @@
+"""The modal force g(psi, r, r') of a quasi-steady rotor through the compiled kernels alone.
+
+``rotor.model.modal_force`` evaluates, at every call, ``expand`` (the condensed axial
+motion), ``aero_loads`` and ``beam.assemble``: each a compiled kernel or two, with the
+NumPy between them forming again, call after call, arrays that depend on neither the state
+nor the instant (the section constants tiled per point, the built-in geometry, the
+kernels' contiguous inputs) or on the instants alone (the control pitch in the geometry,
+the inflow at the Gauss points). A periodic response evaluates g five or so times at the
+same time-FE Gauss instants; at those sizes the NumPy between the kernels costs more than
+the kernels. :class:`CompiledModalForce` forms the constant arrays once per rotor and
+operating condition and those of the instants once per set of instants, then runs the
+same kernels in the same order on the state alone:
+
+1. q = q0 + Phi r, q' = Phi r' and their fields at the Gauss points;
+2. ``axial_motion_points``: the condensed axial equilibrium and its rate along the motion;
+3. ``kinematics_points``, the airfoil (NumPy, any airfoil), ``loads_points``: the field
+   loads;
+4. ``residual_density_points``: the beam's residual density, less the field loads,
+   integrated and projected on the basis in one product (the modal load map), with the
+   root springs and dampers projected likewise.
+
+The result is the general path's to round-off (the sums of the projection in another
+order; ``tests/verification/test_compiled_residual.py``). It serves where all those
+kernels run and the general path would take them: a :class:`QuasiSteady` model, the axial
+DOF condensed, no concentrated masses, the nominal rotor speed, batches of at least
+``beam.kernels.COMPILED_MIN_POINTS`` points; elsewhere ``modal_force`` takes the general
+path.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from rotorelastic.aero import QuasiSteady
+from rotorelastic.aero.kinematics import check_flight
+from rotorelastic.aero.loads import reversed_slope_factor
+from rotorelastic.beam import kernels
+from rotorelastic.beam.derive import FIELDS
+from rotorelastic.beam.model import (
+    AXIAL_MAX_ITERATIONS,
+    AXIAL_MOTION_STEP,
+    AXIAL_TOLERANCE,
+    axial_inverse,
+)
+from rotorelastic.errors import SolutionError
+from rotorelastic.frames import undeformed_to_rotating
+from rotorelastic.rotor import _aero_kernel
+
+_NF = len(FIELDS)
+_KEPT_INSTANTS = 4
+"""Sets of instants whose arrays a force keeps (a response uses one, the trim's linear
+responses the same one)."""
+
+
+class CompiledModalForce:
+    """g(psi, r, r') (nq, n) of ``modal_force`` for one rotor, controls and flight.
+
+    Build with :func:`compiled_modal_force`, which returns None where this path does not
+    apply. Calls with fewer points than the kernels' threshold return None too (the caller
+    takes the general path).
+    """
+
+    def __init__(self, rotor, controls, flight, load_slots: NDArray):
+        from rotorelastic.rotor.model import TipLoss, tip_loss_factor
+
+        check_flight(flight.advance_ratio, flight.shaft_tilt, rotor.speed_of_sound)
+        self.rotor, self.controls, self.flight = rotor, controls, flight
+        beam = rotor.beam
+        self.aero: QuasiSteady = rotor.aero
+        self.stations = beam.weights.shape
+        m = beam.weights.size
+        self.m = m
+        self.ax = beam.axial_dofs
+        self.stiffness = np.ascontiguousarray(beam.stiffness, dtype=float)
+        self.mass = np.ascontiguousarray(beam.mass, dtype=float)
+        self.kinv = axial_inverse(rotor.axial_lu)
+        springs = beam.root_springs
+        self.axial_springs = (np.zeros(len(self.ax)) if springs is None
+                              else np.ascontiguousarray(springs[self.ax]))
+        damping = beam.damping_matrix
+        self.axial_damping = None if damping is None else np.ascontiguousarray(
+            damping[self.ax].T)
+        phi = rotor.basis
+        self.phi_t = np.ascontiguousarray(phi.T)
+        # root springs k_s q and dampers C_s q' of the residual, projected on the basis
+        self.spring_map = None if springs is None else springs[:, None] * phi
+        self.damper_map = None if damping is None else np.ascontiguousarray(damping.T @ phi)
+        hub = beam.blade.hub_length / beam.blade.radius
+        x = beam.geometry[:, 0]
+        self.tp = undeformed_to_rotating(beam.blade.precone)
+        self.origin = np.ascontiguousarray((hub + x)[:, None] * self.tp[:, 0])
+        self.radius = (hub + x).reshape(self.stations)
+        self.builtin = np.ascontiguousarray(beam.geometry[:, 1])
+        self.chord = np.ascontiguousarray(rotor.section_chord, dtype=float).ravel()
+        self.xea = np.ascontiguousarray(rotor.section_elastic_axis, dtype=float).ravel()
+        self.weight = np.ascontiguousarray(rotor.aero_weight, dtype=float).ravel()
+        tip = (tip_loss_factor(rotor, flight) if rotor.tip_loss is TipLoss.PRANDTL
+               else np.ones(self.stations))
+        self.tip = np.ascontiguousarray(tip, dtype=float).ravel()
+        self.slots = load_slots
+        self.zero_row = np.zeros((1, _NF))
+        self._instants: dict[bytes, dict[str, NDArray]] = {}
+
+    def instants(self, psi: NDArray) -> dict[str, NDArray]:
+        """The arrays of the instants ``psi`` alone: control pitch, its rate and
+        acceleration, the geometry of every point with the control pitch, the pitch shift
+        of the axial rate's step, the total inflow at the points."""
+        key = psi.tobytes()
+        kept = self._instants.get(key)
+        if kept is not None:
+            return kept
+        rotor, controls, flight = self.rotor, self.controls, self.flight
+        beam = rotor.beam
+        nq = len(psi)
+        pitch = np.ascontiguousarray(rotor.control_pitch(controls, psi), dtype=float)
+        rate = kernels.contiguous(controls.pitch_rate(psi), psi.shape)
+        acceleration = kernels.contiguous(controls.pitch_acceleration(psi), psi.shape)
+        geometry = np.broadcast_to(beam.geometry, (nq, *beam.geometry.shape)).copy()
+        geometry[..., 2] = 1.0  # the nominal rotor speed
+        geometry[..., 1] += pitch[:, None]
+        grid = psi[:, None, None] * np.ones(self.stations)[None]
+        induced = flight.induced(self.radius[None], grid)
+        lam = kernels.contiguous(flight.advance_ratio * np.tan(flight.shaft_tilt) + induced,
+                                 (nq, *self.stations)).ravel()
+        kept = dict(pitch=pitch, rate=rate, acceleration=acceleration,
+                    geometry=geometry.reshape(nq * self.m, -1),
+                    shift_pitch=(AXIAL_MOTION_STEP * rate)[None], lam=lam,
+                    no_acceleration=np.zeros((nq * self.m, 6)))
+        if len(self._instants) >= _KEPT_INSTANTS:
+            self._instants.pop(next(iter(self._instants)))
+        self._instants[key] = kept
+        return kept
+
+    def __call__(self, psi: NDArray, r: NDArray, rd: NDArray) -> NDArray | None:
+        psi = np.atleast_1d(np.asarray(psi, dtype=float))
+        r, rd = np.atleast_2d(r), np.atleast_2d(rd)
+        nq, m = len(psi), self.m
+        n = nq * m
+        axial = kernels.compiled("axial_motion_points", n)
+        residual = kernels.compiled("residual_density_points", n)
+        loops = _aero_kernel.compiled(n)
+        if axial is None or residual is None or loops is None:
+            return None
+        kinematics_points, loads_points = loops
+        rotor, beam, aero, ax = self.rotor, self.rotor.beam, self.aero, self.ax
+        c = self.instants(psi)
+        # 1. the state and its fields
+        q = rotor.q0[None, :] + r @ self.phi_t
+        qd = rd @ self.phi_t
+        f = beam.fields(q).reshape(n, _NF)
+        fd = beam.fields(qd).reshape(n, _NF)
+        # 2. the condensed axial motion (beam.model.axial_motion)
+        h = AXIAL_MOTION_STEP
+        qax = np.ascontiguousarray(q[:, ax])
+        scale = max(1.0, float(np.abs(qax).max()))
+        cd = (np.zeros((nq, len(ax))) if self.axial_damping is None
+              else np.ascontiguousarray(qd @ self.axial_damping))
+        steps = np.zeros((1, nq, len(ax)))
+        status = np.zeros(nq, dtype=np.int64)
+        axial(f, fd, self.zero_row, self.stiffness, self.mass, c["geometry"], (h * fd)[None],
+              np.ascontiguousarray(h * qd[:, ax])[None], c["shift_pitch"],
+              beam._axial_integration, beam._axial_field_map, self.kinv, cd,
+              self.axial_springs, qax, AXIAL_TOLERANCE * scale, AXIAL_MAX_ITERATIONS, steps,
+              status)
+        if status.any():
+            raise SolutionError("axial equilibrium of the blade did not converge")
+        q[:, ax] = qax
+        du = steps[0] / h
+        qd[:, ax] += du
+        fd[:, : 2] += (du @ beam._axial_field_map).reshape(n, 2)
+        # 3. the quasi-steady field loads (rotor.model.aero_loads)
+        smap = rotor.section_map
+        s = (q @ smap).reshape(n, 6)
+        sd = (qd @ smap).reshape(n, 6)
+        kin = np.empty((len(_aero_kernel.KINEMATICS), n))
+        rot = np.empty((n, 3, 3))
+        kinematics_points(s, sd, c["no_acceleration"], self.origin, self.tp, self.builtin,
+                          self.chord, self.xea, psi, c["pitch"], c["rate"], c["acceleration"],
+                          c["lam"], float(self.flight.advance_ratio),
+                          float(rotor.speed_of_sound), aero.three_quarter_chord, kin, rot)
+        k = _aero_kernel.KINEMATICS.index
+        shape = (nq, *self.stations)
+        lookup, mach = kin[k("lookup")].reshape(shape), kin[k("mach")].reshape(shape)
+        cl, cdrag, cm = aero.airfoil.coefficients(lookup, mach)
+        if aero.three_quarter_chord:
+            sign = np.where(kin[k("u_t")].reshape(shape) < 0.0, -1.0, 1.0)
+            slope = aero.airfoil.lift_slope(mach) * reversed_slope_factor(aero.airfoil, sign)
+        else:
+            slope = np.zeros(shape)
+        out = np.empty((len(_aero_kernel.LOADS), n))
+        f_sec, f_rot = np.empty((n, 3)), np.empty((n, 3))
+        fl = np.zeros((n, _NF))
+        loads_points(kin, rot, *(kernels.contiguous(a, shape).ravel()
+                                 for a in (cl, cdrag, cm, slope)),
+                     self.chord, self.xea, self.weight, self.tip, self.tp,
+                     float(rotor.air_density), aero.three_quarter_chord, aero.noncirculatory,
+                     self.slots, out, f_sec, f_rot, fl)
+        # 4. the residual density less the loads, integrated and projected (beam.assemble)
+        e = np.zeros((n, _NF))
+        residual(f, fd, self.zero_row, self.stiffness, self.mass, c["geometry"], e)
+        e -= fl
+        g = e.reshape(nq, -1) @ rotor.modal_load_map
+        if self.spring_map is not None:
+            g += q @ self.spring_map
+        if self.damper_map is not None:
+            g += qd @ self.damper_map
+        return g
+
+
+def compiled_modal_force(rotor, controls, flight, load_slots: NDArray):
+    """A :class:`CompiledModalForce` where its path applies (see the module), else None."""
+    from rotorelastic.rotor.model import AxialTreatment
+
+    if (type(rotor.aero) is not QuasiSteady
+            or rotor.axial_treatment is not AxialTreatment.CONDENSED or rotor.beam.n_points):
+        return None
+    return CompiledModalForce(rotor, controls, flight, load_slots)
