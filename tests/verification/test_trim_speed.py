@@ -33,6 +33,7 @@ from rotorelastic.beam.model import (
     axial_motion,
     axial_residual,
     axial_stiffness,
+    axial_stiffness_rate,
     formed,
 )
 from rotorelastic.beam.spanwise import ConcentratedMass, RootHinge, StructuralDamping
@@ -87,6 +88,26 @@ def test_axial_stiffness_rows_equal_those_of_the_full_stiffness(blade, nq):
     full = full[:, model.axial_dofs, :]
     ours = axial_stiffness(model, q, qd, qdd, pitch=pitch)
     np.testing.assert_allclose(ours, full, rtol=0, atol=1e-13 * np.abs(full).max())
+
+
+@pytest.mark.parametrize("blade", [MODEL_ROTOR, FITTED], ids=["model_rotor", "fitted"])
+def test_axial_stiffness_rate_is_the_difference_of_the_rows(blade):
+    """``axial_stiffness_rate`` (the two displaced states in one batch, the density's rows
+    differenced before they are mapped) is the central difference of the axial rows of
+    the stiffness along the motion, on [B, E_axial], to the round-off of the rows over the
+    step (1e-16 |K| / 1e-6)."""
+    model = discretize(blade)
+    q, qd, _, pitch = _states(model, 12, 5)
+    rate = 0.1 * np.random.default_rng(6).normal(size=12)
+    basis = np.random.default_rng(7).normal(size=(model.n_dof, 5))
+    h = 1e-6
+    ahead, behind = (axial_stiffness(model, q + s * h * qd, qd, np.zeros_like(q),
+                                     pitch=pitch + s * h * rate) for s in (1.0, -1.0))
+    d = (ahead - behind) / (2 * h)
+    expected = np.concatenate([d @ basis, d[:, :, model.axial_dofs]], axis=-1)
+    ours = axial_stiffness_rate(model, q, qd, pitch=pitch, pitch_rate=rate, basis=basis,
+                                step=h)
+    np.testing.assert_allclose(ours, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
 
 
 def test_compiled_axial_kernels_equal_numpy():

@@ -1049,6 +1049,54 @@ def axial_stiffness(
     return rows
 
 
+def axial_stiffness_rate(
+    model: BladeModel,
+    q: NDArray,
+    qd: NDArray,
+    *,
+    pitch: NDArray,
+    pitch_rate: NDArray,
+    basis: NDArray,
+    step: float,
+) -> NDArray:
+    """The rate along the motion (q', theta') of the axial rows of the stiffness at zero
+    accelerations, on the columns of ``basis`` (n_dof, m) and then of the axial DOF:
+    (nq, n_axial, m + n_axial), the central
+    difference of :func:`axial_stiffness` between q +- step q' (the pitch likewise), with
+    the two states in one batch and the density's u and u' rows differenced point by point
+    before they are mapped (the root springs, the same at both, drop out). ``q``, ``qd``
+    (nq, n_dof); ``pitch``, ``pitch_rate`` (nq,).
+    """
+    q, qd = np.asarray(q, dtype=float), np.asarray(qd, dtype=float)
+    sides = np.array([1.0, -1.0])[:, None]
+    shifted = q[None] + step * sides[..., None] * qd[None]
+    _, p = _point_inputs(model, shifted, qd, None, None,
+                         np.asarray(pitch, float)[None] + step * sides * pitch_rate)
+    _, j_f = kernels.axial_density(p.f, p.fd, p.fdd, p.stiffness, p.mass, p.geometry)
+    d_jf = (j_f[0] - j_f[1]) / (2.0 * step)  # (nq, points, 2, 14)
+    on = _field_map_on(model, basis)
+    mapped = np.matmul(d_jf, on)  # (nq, points, 2, m + n_axial)
+    return np.matmul(model._axial_integration.T, mapped.reshape((len(q), -1, on.shape[-1])))
+
+
+_FIELD_MAPS: dict[tuple[int, int], tuple[BladeModel, NDArray, NDArray]] = {}
+
+
+def _field_map_on(model: BladeModel, basis: NDArray) -> NDArray:
+    """The point field map on [basis, E_axial]: (points, 14, m + n_axial), kept for the
+    last few (model, basis) pairs (a rotor's basis is used at every linearization)."""
+    key = (id(model), id(basis))
+    kept = _FIELD_MAPS.get(key)
+    if kept is None or kept[0] is not model or kept[1] is not basis:
+        if len(_FIELD_MAPS) > 16:
+            _FIELD_MAPS.clear()
+        pfm = model._point_field_map
+        kept = (model, basis, np.ascontiguousarray(
+            np.concatenate([pfm @ basis, pfm[..., model.axial_dofs]], axis=-1)))
+        _FIELD_MAPS[key] = kept
+    return kept[2]
+
+
 AXIAL_TOLERANCE = 1e-12
 """Largest chord step of the condensed axial iteration at convergence, relative to
 max(1, |u|_max) of the start."""

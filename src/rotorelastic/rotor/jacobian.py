@@ -36,7 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rotorelastic.beam import assemble
-from rotorelastic.beam.model import axial_stiffness, formed
+from rotorelastic.beam.model import axial_stiffness_rate, formed
 from rotorelastic.rotor.model import (
     AeroLoads,
     AxialTreatment,
@@ -84,15 +84,13 @@ def _condensation(rotor: RotorModel, controls: Controls, state: BladeState, step
     k_pa, k_ap, k_aa = k[:, :n, n:], k[:, n:, :n], k[:, n:, n:]
     c_pa, c_ap = c[:, :n, n:], c[:, n:, :n]
     theta_d = controls.pitch_rate(state.psi)
-    # the axial rows of the stiffness ahead and behind along the motion (beam.model.
-    # axial_stiffness: the rows alone, from the u and u' rows of the density's Jacobian)
-    ahead, behind = (axial_stiffness(rotor.beam, state.q + sign * step * state.qd, state.qd,
-                                     zero, pitch=state.pitch + sign * step * theta_d)
-                     for sign in (1.0, -1.0))
-    dk_a = (ahead - behind) / (2 * step)
-    t_q = -np.linalg.solve(k_aa, k_ap)  # (nq, nax, n)
-    t_d = -np.linalg.solve(k_aa, c_ap)
-    w_a = -np.linalg.solve(k_aa, dk_a @ phi + dk_a[:, :, ax] @ t_q)
+    # the rate along the motion of the axial rows of the stiffness (central differences
+    # of the rows alone, from the u and u' rows of the density's Jacobian), on [Phi, E_a]
+    dk_a = axial_stiffness_rate(rotor.beam, state.q, state.qd, pitch=state.pitch,
+                                pitch_rate=theta_d, basis=phi, step=step)
+    t_qd = -np.linalg.solve(k_aa, np.concatenate([k_ap, c_ap], axis=-1))
+    t_q, t_d = t_qd[..., :n], t_qd[..., n:]  # (nq, nax, n)
+    w_a = -np.linalg.solve(k_aa, dk_a[:, :, :n] + dk_a[:, :, n:] @ t_q)
     g_q = np.broadcast_to(phi, (len(state.psi), *phi.shape)).copy()
     g_q[:, ax, :] += t_q
     e_d = np.zeros_like(g_q)
