@@ -18,14 +18,24 @@ import dataclasses
 
 import numpy as np
 import pytest
+from test_aero_kernel import _c81  # the smooth C81 table of the loads' comparison
 
 from rotorelastic.aero import QuasiSteady, naca0012
-from rotorelastic.aero.airfoil import C81Airfoil, CoefficientTable, SpanwiseAirfoil
+from rotorelastic.aero.airfoil import SpanwiseAirfoil
 from rotorelastic.beam import kernels
 from rotorelastic.beam.spanwise import ConcentratedMass, RootHinge, StructuralDamping
 from rotorelastic.config import build_blade, load_case_data
 from rotorelastic.inflow.drees import Drees
-from rotorelastic.rotor import Controls, Flight, _compiled_residual, build_rotor, modal_force
+from rotorelastic.rotor import (
+    Controls,
+    Flight,
+    _compiled_residual,
+    build_rotor,
+    expand,
+    modal_force,
+    modal_root_loads,
+    root_loads,
+)
 from rotorelastic.rotor.model import _LOAD_SLOTS, AxialTreatment, TipLoss, _modal_residual
 from rotorelastic.study.analyses import stability_rotor
 
@@ -51,19 +61,6 @@ def _state(rotor, psi, seed=0):
     r = 0.02 * rng.normal(size=(len(psi), n))
     rd = 0.05 * rng.normal(size=(len(psi), n))
     return r, rd
-
-
-def _c81() -> C81Airfoil:
-    angles = np.arange(-180.0, 180.01, 2.0)
-    machs = np.array([0.0, 0.5, 0.9])
-    a = np.radians(angles)[:, None]
-    shape = (angles.size, machs.size)
-    cl = np.broadcast_to(1.1 * np.sin(2 * a) * (1 + 0.2 * machs), shape)
-    cd = np.broadcast_to(0.01 + 1.0 * np.sin(a) ** 2 + 0.01 * machs, shape)
-    cm = np.broadcast_to(-0.05 * np.sin(a) - 0.01 * machs, shape)
-    return C81Airfoil("smooth", CoefficientTable(angles, machs, np.array(cl), "lift"),
-                      CoefficientTable(angles, machs, np.array(cd), "drag"),
-                      CoefficientTable(angles, machs, np.array(cm), "moment"))
 
 
 def _sprung(rotor):
@@ -114,6 +111,24 @@ def test_compiled_modal_force_equals_the_general_path(rotor, case):
         ours = g(psi, r, rd)
         np.testing.assert_allclose(ours, general, rtol=0,
                                    atol=1e-13 * np.abs(general).max())
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_compiled_root_loads_equal_the_general_path(rotor, case):
+    """The force summation from modal coordinates with accelerations
+    (``rotor.modal_root_loads``) is ``root_loads`` of ``expand``'s state (the axial DOF's
+    rates and accelerations by central differences along the local motion)."""
+    r_ = _variant(rotor, case)
+    mu, tilt = CASES[case], 0.05
+    flight = Flight(mu, tilt, Drees().distribution(0.08 * r_.solidity, mu, tilt))
+    controls = Controls(0.15, 0.05, -0.08)
+    psi = np.linspace(0.0, 2 * np.pi, 48, endpoint=False)
+    r, rd = _state(r_, psi, 2)
+    rdd = 0.1 * np.random.default_rng(3).normal(size=r.shape)
+    general = root_loads(r_, controls, flight, expand(r_, controls, psi, r, rd, rdd))
+    ours = modal_root_loads(r_, controls, flight, psi, r, rd, rdd)
+    for a, b in ((ours.force, general.force), (ours.moment, general.moment)):
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-13 * np.abs(b).max())
 
 
 def test_other_rotors_take_the_general_path(rotor, monkeypatch):

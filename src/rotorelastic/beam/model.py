@@ -1104,6 +1104,10 @@ AXIAL_MAX_ITERATIONS = 25
 AXIAL_MOTION_STEP = 1e-6
 """Step along the motion of the forward difference that gives the condensed axial DOF's
 rates (:func:`axial_motion` without accelerations)."""
+AXIAL_ACCELERATION_STEP = 1e-3
+"""Step of the central differences along the local motion that give the condensed axial
+DOF's rates and accelerations where the accelerations are wanted (the force summation of
+the root loads, ``rotor.expand``)."""
 
 
 def axial_equilibrium(

@@ -33,9 +33,11 @@ from rotorelastic.rotor import (
     BladeState,
     Controls,
     Flight,
+    RootLoads,
     RotorModel,
     expand,
     modal_force,
+    modal_root_loads,
 )
 from rotorelastic.rotor.jacobian import tangent_jacobian
 
@@ -78,6 +80,15 @@ class BladeResponse:
         r, rd = self.modal(psi)
         rdd = self.solution.evaluate_acceleration(psi)
         return expand(self.rotor, self.controls, psi, r, rd, rdd)
+
+    def root_loads(self, psi: NDArray | float) -> RootLoads:
+        """The blade's root loads at azimuths ``psi`` by force summation with its
+        quasi-steady loads (``rotor.root_loads`` of :meth:`state`, through
+        ``rotor.modal_root_loads``)."""
+        psi = np.atleast_1d(np.asarray(psi, float))
+        r, rd = self.modal(psi)
+        rdd = self.solution.evaluate_acceleration(psi)
+        return modal_root_loads(self.rotor, self.controls, self.flight, psi, r, rd, rdd)
 
     def tip(self, psi: NDArray | float) -> dict[str, NDArray]:
         """Tip deflections at ``psi``: ``flap`` w/R, ``lag`` v/R (lead positive), ``torsion``

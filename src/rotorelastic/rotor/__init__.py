@@ -17,6 +17,7 @@ from rotorelastic.rotor.model import (
     hub_loads,
     modal_force,
     modal_jacobian,
+    modal_root_loads,
     root_loads,
 )
 
@@ -37,5 +38,6 @@ __all__ = [
     "hub_loads",
     "modal_force",
     "modal_jacobian",
+    "modal_root_loads",
     "root_loads",
 ]

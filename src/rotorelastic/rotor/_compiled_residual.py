@@ -19,7 +19,12 @@ same kernels in the same order on the state alone:
    integrated and projected on the basis in one product (the modal load map), with the
    root springs and dampers projected likewise.
 
-The result is the general path's to round-off (the sums of the projection in another
+The root loads by force summation (:meth:`CompiledModalForce.root_loads`, the trim's hub
+loads, ``rotor.model.modal_root_loads``) take steps 1–3 with the accelerations (the axial
+DOF's rates and accelerations by central differences along the local motion) and sum the
+loads with ``rotor.model.summed_root_loads``.
+
+The results are the general path's to round-off (the sums of the projection in another
 order; ``tests/verification/test_compiled_residual.py``). It serves where all those
 kernels run and the general path would take them: a :class:`QuasiSteady` model, the axial
 DOF condensed, no concentrated masses, the nominal rotor speed, batches of at least
@@ -38,6 +43,7 @@ from rotorelastic.aero.loads import reversed_slope_factor
 from rotorelastic.beam import kernels
 from rotorelastic.beam.derive import FIELDS
 from rotorelastic.beam.model import (
+    AXIAL_ACCELERATION_STEP,
     AXIAL_MAX_ITERATIONS,
     AXIAL_MOTION_STEP,
     AXIAL_TOLERANCE,
@@ -132,55 +138,79 @@ class CompiledModalForce:
         self._instants[key] = kept
         return kept
 
-    def __call__(self, psi: NDArray, r: NDArray, rd: NDArray) -> NDArray | None:
-        psi = np.atleast_1d(np.asarray(psi, dtype=float))
-        r, rd = np.atleast_2d(r), np.atleast_2d(rd)
-        nq, m = len(psi), self.m
-        n = nq * m
+    def _kernels(self, n: int):
+        """(axial motion, residual density, (kinematics, loads)) for n points, or None."""
         axial = kernels.compiled("axial_motion_points", n)
         residual = kernels.compiled("residual_density_points", n)
         loops = _aero_kernel.compiled(n)
         if axial is None or residual is None or loops is None:
             return None
-        kinematics_points, loads_points = loops
-        rotor, beam, aero, ax = self.rotor, self.rotor.beam, self.aero, self.ax
-        c = self.instants(psi)
-        # 1. the state and its fields
-        q = rotor.q0[None, :] + r @ self.phi_t
-        qd = rd @ self.phi_t
+        return axial, residual, loops
+
+    def _axial(self, axial, c: dict[str, NDArray], q: NDArray, qd: NDArray,
+               qdd: NDArray | None):
+        """``beam.model.axial_motion`` in place on q, qd (and qdd): the condensed axial
+        equilibrium and its rates (forward difference) or, with accelerations, its rates
+        and accelerations (central differences along the local motion, as ``expand``).
+        Returns the fields of the solution and of its rates, (points, 14) each."""
+        beam, ax = self.rotor.beam, self.ax
+        nq = len(q)
+        n = nq * self.m
         f = beam.fields(q).reshape(n, _NF)
         fd = beam.fields(qd).reshape(n, _NF)
-        # 2. the condensed axial motion (beam.model.axial_motion)
-        h = AXIAL_MOTION_STEP
         qax = np.ascontiguousarray(q[:, ax])
         scale = max(1.0, float(np.abs(qax).max()))
         cd = (np.zeros((nq, len(ax))) if self.axial_damping is None
               else np.ascontiguousarray(qd @ self.axial_damping))
-        steps = np.zeros((1, nq, len(ax)))
+        if qdd is None:
+            h = AXIAL_MOTION_STEP
+            shift_f, shift_q = (h * fd)[None], np.ascontiguousarray(h * qd[:, ax])[None]
+            shift_pitch = c["shift_pitch"]
+        else:
+            h = AXIAL_ACCELERATION_STEP
+            f_acc = beam.fields(qdd).reshape(n, _NF)
+            sides = np.array([1.0, -1.0])
+            shift_f = sides[:, None, None] * (h * fd)[None] + (0.5 * h * h * f_acc)[None]
+            shift_q = np.ascontiguousarray(sides[:, None, None] * (h * qd[:, ax])[None]
+                                           + (0.5 * h * h * qdd[:, ax])[None])
+            shift_pitch = np.ascontiguousarray(sides[:, None] * (h * c["rate"])[None]
+                                               + (0.5 * h * h * c["acceleration"])[None])
+        steps = np.zeros((len(shift_q), nq, len(ax)))
         status = np.zeros(nq, dtype=np.int64)
-        axial(f, fd, self.zero_row, self.stiffness, self.mass, c["geometry"], (h * fd)[None],
-              np.ascontiguousarray(h * qd[:, ax])[None], c["shift_pitch"],
-              beam._axial_integration, beam._axial_field_map, self.kinv, cd,
-              self.axial_springs, qax, AXIAL_TOLERANCE * scale, AXIAL_MAX_ITERATIONS, steps,
-              status)
+        axial(f, fd, self.zero_row, self.stiffness, self.mass, c["geometry"], shift_f,
+              shift_q, shift_pitch, beam._axial_integration, beam._axial_field_map, self.kinv,
+              cd, self.axial_springs, qax, AXIAL_TOLERANCE * scale, AXIAL_MAX_ITERATIONS,
+              steps, status)
         if status.any():
             raise SolutionError("axial equilibrium of the blade did not converge")
         q[:, ax] = qax
-        du = steps[0] / h
-        qd[:, ax] += du
-        fd[:, : 2] += (du @ beam._axial_field_map).reshape(n, 2)
-        # 3. the quasi-steady field loads (rotor.model.aero_loads)
-        smap = rotor.section_map
-        s = (q @ smap).reshape(n, 6)
-        sd = (qd @ smap).reshape(n, 6)
+        if qdd is None:
+            du = steps[0] / h
+            qd[:, ax] += du
+            fd[:, : 2] += (du @ beam._axial_field_map).reshape(n, 2)
+        else:
+            plus, minus = steps
+            qd[:, ax] += (plus - minus) / (2 * h)
+            qdd[:, ax] += (plus + minus) / h**2
+        return f, fd
+
+    def _aero(self, loops, c: dict[str, NDArray], psi: NDArray, s: NDArray, sd: NDArray,
+              sdd: NDArray | None):
+        """The compiled quasi-steady loads (``rotor.model.aero_loads``) at the section
+        values s, s', s'' (points, 6): (kinematics, deformed axes, section loads, section
+        force, force in the hub-rotating frame, field loads)."""
+        kinematics_points, loads_points = loops
+        rotor, aero = self.rotor, self.aero
+        n = len(s)
         kin = np.empty((len(_aero_kernel.KINEMATICS), n))
         rot = np.empty((n, 3, 3))
-        kinematics_points(s, sd, c["no_acceleration"], self.origin, self.tp, self.builtin,
-                          self.chord, self.xea, psi, c["pitch"], c["rate"], c["acceleration"],
-                          c["lam"], float(self.flight.advance_ratio),
-                          float(rotor.speed_of_sound), aero.three_quarter_chord, kin, rot)
+        kinematics_points(s, sd, c["no_acceleration"] if sdd is None else sdd, self.origin,
+                          self.tp, self.builtin, self.chord, self.xea, psi, c["pitch"],
+                          c["rate"], c["acceleration"], c["lam"],
+                          float(self.flight.advance_ratio), float(rotor.speed_of_sound),
+                          aero.three_quarter_chord, kin, rot)
         k = _aero_kernel.KINEMATICS.index
-        shape = (nq, *self.stations)
+        shape = (len(psi), *self.stations)
         lookup, mach = kin[k("lookup")].reshape(shape), kin[k("mach")].reshape(shape)
         cl, cdrag, cm = aero.airfoil.coefficients(lookup, mach)
         if aero.three_quarter_chord:
@@ -196,7 +226,28 @@ class CompiledModalForce:
                      self.chord, self.xea, self.weight, self.tip, self.tp,
                      float(rotor.air_density), aero.three_quarter_chord, aero.noncirculatory,
                      self.slots, out, f_sec, f_rot, fl)
-        # 4. the residual density less the loads, integrated and projected (beam.assemble)
+        return kin, rot, out, f_sec, f_rot, fl
+
+    def __call__(self, psi: NDArray, r: NDArray, rd: NDArray) -> NDArray | None:
+        psi = np.atleast_1d(np.asarray(psi, dtype=float))
+        r, rd = np.atleast_2d(r), np.atleast_2d(rd)
+        nq = len(psi)
+        n = nq * self.m
+        compiled = self._kernels(n)
+        if compiled is None:
+            return None
+        axial, residual, loops = compiled
+        rotor = self.rotor
+        c = self.instants(psi)
+        # the state, its condensed axial motion and its fields
+        q = rotor.q0[None, :] + r @ self.phi_t
+        qd = rd @ self.phi_t
+        f, fd = self._axial(axial, c, q, qd, None)
+        # the quasi-steady field loads
+        smap = rotor.section_map
+        fl = self._aero(loops, c, psi, (q @ smap).reshape(n, 6), (qd @ smap).reshape(n, 6),
+                        None)[-1]
+        # the residual density less the loads, integrated and projected (beam.assemble)
         e = np.zeros((n, _NF))
         residual(f, fd, self.zero_row, self.stiffness, self.mass, c["geometry"], e)
         e -= fl
@@ -206,6 +257,36 @@ class CompiledModalForce:
         if self.damper_map is not None:
             g += qd @ self.damper_map
         return g
+
+    def root_loads(self, psi: NDArray, r: NDArray, rd: NDArray, rdd: NDArray):
+        """``rotor.model.root_loads`` of the state that ``expand`` gives from r, r', r''
+        at ``psi`` (the force summation, its quasi-steady loads), or None where the
+        kernels do not serve."""
+        from rotorelastic.rotor.model import summed_root_loads
+
+        psi = np.atleast_1d(np.asarray(psi, dtype=float))
+        r, rd, rdd = np.atleast_2d(r), np.atleast_2d(rd), np.atleast_2d(rdd)
+        nq = len(psi)
+        n = nq * self.m
+        compiled = self._kernels(n)
+        if compiled is None or not np.any(rdd):
+            return None
+        axial, _, loops = compiled
+        rotor = self.rotor
+        c = self.instants(psi)
+        q = rotor.q0[None, :] + r @ self.phi_t
+        qd = rd @ self.phi_t
+        qdd = rdd @ self.phi_t
+        self._axial(axial, c, q, qd, qdd)
+        smap = rotor.section_map
+        s, sd, sdd = ((x @ smap).reshape(n, 6) for x in (q, qd, qdd))
+        kin, rot, out, _, f_rot, _ = self._aero(loops, c, psi, s, sd, sdd)
+        shape = (nq, *self.stations)
+        disp, vel, acc = (x[:, :3].reshape(*shape, 3) for x in (s, sd, sdd))
+        pitch = kin[_aero_kernel.KINEMATICS.index("pitch")].reshape(shape)
+        moment = out[_aero_kernel.LOADS.index("moment")].reshape(shape)
+        return summed_root_loads(rotor, psi, disp, vel, acc, rot.reshape(*shape, 3, 3), pitch,
+                                 f_rot.reshape(*shape, 3), moment)
 
 
 def compiled_modal_force(rotor, controls, flight, load_slots: NDArray):

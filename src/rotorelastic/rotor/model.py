@@ -63,7 +63,7 @@ from rotorelastic.aero.loads import reversed_slope_factor
 from rotorelastic.beam import Blade, BladeModel, assemble, discretize
 from rotorelastic.beam.derive import FIELDS
 from rotorelastic.beam.kernels import contiguous
-from rotorelastic.beam.model import axial_motion, formed
+from rotorelastic.beam.model import AXIAL_ACCELERATION_STEP, axial_motion, formed
 from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.frames import rotating_to_hub, undeformed_to_rotating
 from rotorelastic.inflow.drees import InducedInflow
@@ -594,7 +594,8 @@ def expand(
     # radial acceleration of the bending foreshortening).
     q, qd, moved = axial_motion(rotor.beam, q, qd, qdd, factor=rotor.axial_lu, pitch=pitch,
                                 pitch_rate=dp,
-                                pitch_acceleration=controls.pitch_acceleration(psi), step=1e-3)
+                                pitch_acceleration=controls.pitch_acceleration(psi),
+                                step=AXIAL_ACCELERATION_STEP)
     assert moved is not None  # accelerations given, accelerations returned
     return BladeState(psi, q, qd, moved, pitch)
 
@@ -913,53 +914,76 @@ def root_loads(
     replaces the quasi-steady section loads (e.g. those of the Leishman–Beddoes model at
     the same state, ``rotor.unsteady``); the kinematics stay those of ``state``.
     """
-    model = rotor.beam
     loads = aero_loads(rotor, controls, flight, state)
     section = loads.section if sections is None else sections
-    shape = model.weights.shape
     smap = rotor.section_map
-    nq = len(state.psi)
+    nq, shape = len(state.psi), (len(state.psi), *rotor.beam.weights.shape, 6)
+    disp, vel, acc = ((x @ smap).reshape(shape)[..., :3] for x in (state.q, state.qd, state.qdd))
+    root = summed_root_loads(rotor, state.psi, disp, vel, acc,
+                             loads.kinematics.slope_rotation, loads.kinematics.pitch,
+                             section.force_rotating, section.moment)
+    if rotor.beam.n_points:
+        pf, pm_ = _point_inertial_loads(rotor.beam, state,
+                                        float(rotor.beam.rotor_speed_ratio(None)))
+        root = RootLoads(state.psi, root.force + pf, root.moment + pm_)
+    assert root.force.shape == (nq, 3)
+    return root
 
-    def displacement(x: NDArray) -> NDArray:  # of the elastic axis, hub-rotating frame
-        return (x @ smap).reshape(nq, *shape, 6)[..., :3]
 
+def summed_root_loads(rotor: RotorModel, psi: NDArray, displacement: NDArray,
+                      velocity: NDArray, acceleration: NDArray, slope_rotation: NDArray,
+                      pitch: NDArray, force_rotating: NDArray, moment: NDArray) -> RootLoads:
+    """The force summation of :func:`root_loads` over the Gauss points (the concentrated
+    masses not included): from the elastic axis' displacement, velocity and acceleration
+    in the hub-rotating frame (nq, n_elements, n_gauss, 3), the unpitched deformed section
+    axes (..., 3, 3), the section pitch, and the aerodynamic force (hub-rotating frame) and
+    moment about the elastic axis per span."""
+    model = rotor.beam
+    shape = model.weights.shape
     x = model.geometry[:, 0].reshape(shape)
     hub = model.blade.hub_length / model.blade.radius
     tp = undeformed_to_rotating(model.blade.precone)
-    arm = displacement(state.q) + x[..., None] * tp[:, 0]  # from the root
+    arm = displacement + x[..., None] * tp[:, 0]  # from the root
     mass = model.mass.reshape((*shape, -1))
-    sec = loads.kinematics.slope_rotation  # unpitched deformed axes (..., 3, 3)
-    theta = loads.kinematics.pitch
+    sec = slope_rotation  # unpitched deformed axes (..., 3, 3)
+    theta = pitch
     c, s_ = np.cos(theta), np.sin(theta)
     # mass-centre offset (0, y_c, z_c) in the pitched section, in the hub-rotating frame
     off_eta = mass[..., 1] * c - mass[..., 2] * s_
     off_zeta = mass[..., 1] * s_ + mass[..., 2] * c
     arm_cm = arm + sec[..., :, 1] * off_eta[..., None] + sec[..., :, 2] * off_zeta[..., None]
     position = arm_cm + np.array([hub, 0.0, 0.0])
-    vel = displacement(state.qd)
-    acc = displacement(state.qdd)
     om = float(model.rotor_speed_ratio(None))
-    coriolis = 2.0 * _spin(om, vel)
+    coriolis = 2.0 * _spin(om, velocity)
     centripetal = _spin(om, _spin(om, position))
-    inertial = -mass[..., 0:1] * (acc + coriolis + centripetal)
+    inertial = -mass[..., 0:1] * (acceleration + coriolis + centripetal)
     weight = rotor.aero_weight
     assert weight is not None  # set in __post_init__
-    aero = section.force_rotating * weight[..., None]
+    aero = force_rotating * weight[..., None]
     xi = sec[..., :, 0]
     moment_density = (
         np.cross(arm, aero)
         + np.cross(arm_cm, inertial)
-        + (section.moment * weight)[..., None] * xi
+        + (moment * weight)[..., None] * xi
     )
     w = model.weights
     force_on_blade = np.tensordot(aero + inertial, w, axes=([1, 2], [0, 1]))
     moment_on_blade = np.tensordot(moment_density, w, axes=([1, 2], [0, 1]))
-    if model.n_points:
-        pf, pm_ = _point_inertial_loads(model, state, om)
-        force_on_blade = force_on_blade + pf
-        moment_on_blade = moment_on_blade + pm_
     # the hub holds the blade against these loads; the blade pushes on the hub with them
-    return RootLoads(state.psi, force_on_blade, moment_on_blade)
+    return RootLoads(np.asarray(psi, dtype=float), force_on_blade, moment_on_blade)
+
+
+def modal_root_loads(rotor: RotorModel, controls: Controls, flight: Flight, psi: NDArray,
+                     r: NDArray, rd: NDArray, rdd: NDArray) -> RootLoads:
+    """:func:`root_loads` of the state :func:`expand` gives from modal coordinates with
+    accelerations (quasi-steady loads): through the compiled kernels alone where they
+    serve (``rotor._compiled_residual``), the same loads to round-off."""
+    fast = _compiled_residual.compiled_modal_force(rotor, controls, flight, _LOAD_SLOTS)
+    if fast is not None:
+        out = fast.root_loads(psi, r, rd, rdd)
+        if out is not None:
+            return out
+    return root_loads(rotor, controls, flight, expand(rotor, controls, psi, r, rd, rdd))
 
 
 def _spin(om: float, v: NDArray) -> NDArray:

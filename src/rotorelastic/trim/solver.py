@@ -419,8 +419,11 @@ class _Problem:
         psi = np.linspace(0.0, 2.0 * np.pi, self.s.azimuths, endpoint=False)
         state = None
         if hub is None:
-            state = resp.state(psi)
-            hub = hub_loads(rotor, root_loads(rotor, controls, flight, state))
+            if self.moments:
+                state = resp.state(psi)
+                hub = hub_loads(rotor, root_loads(rotor, controls, flight, state))
+            else:
+                hub = hub_loads(rotor, resp.root_loads(psi))
             if self.correction is not None:
                 hub = hub_from_coefficients(rotor, hub.coefficients + self.correction.hub)
         c = hub.coefficients
