@@ -17,7 +17,12 @@ import numpy as np
 import pytest
 
 from rotorelastic.aero import QuasiSteady, naca0012
-from rotorelastic.aero.airfoil import C81Airfoil, CoefficientTable, SpanwiseAirfoil
+from rotorelastic.aero.airfoil import (
+    C81Airfoil,
+    CoefficientTable,
+    Compressibility,
+    SpanwiseAirfoil,
+)
 from rotorelastic.config import load_case_data
 from rotorelastic.inflow.drees import Drees
 from rotorelastic.rotor import Controls, Flight, _aero_kernel
@@ -115,3 +120,27 @@ def test_small_batches_and_other_models_take_the_numpy_path(rotor, monkeypatch):
     monkeypatch.setattr(_aero_kernel, "_COMPILED", {})
     assert _aero_kernel.compiled(10) is None
     assert "loops" not in _aero_kernel._COMPILED
+
+
+@pytest.mark.parametrize("airfoil", [
+    naca0012(),
+    dataclasses.replace(naca0012(), reversed_lift_factor=0.8, cd1=0.02, cm0=-0.01,
+                        zero_lift=-0.02, x_ac=0.24),
+    dataclasses.replace(naca0012(), compressibility=Compressibility.NONE),
+], ids=["naca0012", "cambered, reversed factor", "incompressible"])
+def test_compiled_analytic_airfoil_equals_numpy(airfoil, monkeypatch):
+    """The analytic airfoil's compiled point loop (``_aero_kernel.airfoil_at``) gives its
+    NumPy coefficients and three-quarter-chord slope at angles all round the circle (and
+    beyond it), Mach numbers past the Prandtl–Glauert cap, forward and reversed flow."""
+    rng = np.random.default_rng(4)
+    shape = (30, 40)
+    alpha = rng.uniform(-7.0, 7.0, shape)
+    mach = rng.uniform(0.0, 1.2, shape)
+    u_t = rng.normal(size=shape)
+    compiled = _aero_kernel.airfoil_at(airfoil, alpha, mach, u_t, True)
+    assert _aero_kernel._COMPILED.get("airfoil") is not None
+    monkeypatch.setitem(_aero_kernel._COMPILED, "airfoil", None)
+    numpy = _aero_kernel.airfoil_at(airfoil, alpha, mach, u_t, True)
+    for ours, theirs, name in zip(compiled, numpy, ("cl", "cd", "cm", "slope"), strict=True):
+        np.testing.assert_allclose(ours, theirs, rtol=0, atol=1e-14, err_msg=name)
+    assert np.all(_aero_kernel.airfoil_at(airfoil, alpha, mach, u_t, False)[3] == 0.0)

@@ -22,6 +22,7 @@ Per-instant inputs are (nq,), per-station inputs (m,), per-point inputs (nq m, k
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -198,7 +199,78 @@ def loads_points(kin, rot, cl_air, cd, cm_air, slope, chord, xea, weight, tip, t
         field[p, slots[5]] = moment * w
 
 
-_COMPILED: dict[str, object] = {}
+_COMPILED: dict[str, Any] = {}
+
+
+def analytic_airfoil_points(alpha, mach, u_t, a0, compressible, mach_cap, zero_lift, cd0,
+                            cd1, cd2, cm0, x_ac, reversed_factor, three_quarter, cl, cd, cm,
+                            slope):
+    """``aero.airfoil.AnalyticAirfoil.coefficients`` at every point (alpha, mach (n,)) into
+    cl, cd, cm, and the lift slope of the three-quarter-chord term (its ``lift_slope``
+    times the reversed-flow factor where u_t < 0; zero without the term) into ``slope``:
+    the NumPy expressions of the airfoil written per point, in their order."""
+    half_pi = 0.5 * math.pi
+    for p in range(alpha.shape[0]):
+        a = (alpha[p] + math.pi) % (2.0 * math.pi) - math.pi
+        m = abs(mach[p])
+        if compressible:
+            mc = min(m, mach_cap)
+            a_m = a0 / math.sqrt(1.0 - mc * mc)
+        else:
+            a_m = a0
+        if abs(a) > half_pi:  # reversed flow: the angle of the airfoil read backwards
+            a_eff = -(((a - math.pi) + math.pi) % (2.0 * math.pi) - math.pi)
+            cl_rev = -reversed_factor * a_m * (a_eff - zero_lift)
+            cl[p] = cl_rev
+            cm[p] = -cm0 + ((1.0 - x_ac) - 0.25) * cl_rev
+        else:
+            a_eff = a
+            cl_fwd = a_m * (a - zero_lift)
+            cl[p] = cl_fwd
+            cm[p] = cm0 + (0.25 - x_ac) * cl_fwd
+        cd[p] = cd0 + cd1 * abs(a_eff) + cd2 * a_eff * a_eff
+        if three_quarter:
+            slope[p] = a_m * (reversed_factor if u_t[p] < 0.0 else 1.0)
+        else:
+            slope[p] = 0.0
+
+
+def airfoil_at(airfoil, lookup: np.ndarray, mach: np.ndarray, u_t: np.ndarray,
+               three_quarter: bool):
+    """(cl, cd, cm, slope) at the points (arrays of one shape): the airfoil's coefficients
+    at the angles ``lookup`` and Mach numbers, and the lift slope of the three-quarter-
+    chord term (``aero.loads``: the airfoil's slope, times its reversed-flow factor where
+    u_t < 0; zeros without the term). An :class:`AnalyticAirfoil` is read in the compiled
+    point loop (its NumPy expressions per point, the same numbers), any other airfoil with
+    its NumPy methods."""
+    from rotorelastic.aero.airfoil import AnalyticAirfoil, Compressibility
+    from rotorelastic.aero.loads import reversed_slope_factor
+
+    loop = _COMPILED.get("airfoil") if type(airfoil) is AnalyticAirfoil else None
+    if loop is None and type(airfoil) is AnalyticAirfoil and "airfoil" not in _COMPILED:
+        from rotorelastic.beam.kernels import jit
+
+        decorate = jit()
+        loop = _COMPILED["airfoil"] = (None if decorate is None
+                                       else decorate(analytic_airfoil_points))
+    if loop is None:
+        cl, cd, cm = airfoil.coefficients(lookup, mach)
+        if three_quarter:
+            sign = np.where(u_t < 0.0, -1.0, 1.0)
+            slope = airfoil.lift_slope(mach) * reversed_slope_factor(airfoil, sign)
+        else:
+            slope = np.zeros(lookup.shape)
+        return cl, cd, cm, slope
+    out = [np.empty(lookup.shape) for _ in range(4)]
+    f = airfoil
+    loop(np.ascontiguousarray(lookup, dtype=float).ravel(),
+         np.ascontiguousarray(mach, dtype=float).ravel(),
+         np.ascontiguousarray(u_t, dtype=float).ravel(), float(f.lift_slope_incompressible),
+         f.compressibility is Compressibility.PRANDTL_GLAUERT, float(f.mach_cap),
+         float(f.zero_lift), float(f.cd0), float(f.cd1), float(f.cd2), float(f.cm0),
+         float(f.x_ac), float(f.reversed_lift_factor), bool(three_quarter),
+         *(o.reshape(-1) for o in out))
+    return tuple(out)
 
 
 def compiled(points: int):

@@ -39,7 +39,6 @@ from numpy.typing import NDArray
 
 from rotorelastic.aero import QuasiSteady
 from rotorelastic.aero.kinematics import check_flight
-from rotorelastic.aero.loads import reversed_slope_factor
 from rotorelastic.beam import kernels
 from rotorelastic.beam.derive import FIELDS
 from rotorelastic.beam.model import (
@@ -211,13 +210,9 @@ class CompiledModalForce:
                           aero.three_quarter_chord, kin, rot)
         k = _aero_kernel.KINEMATICS.index
         shape = (len(psi), *self.stations)
-        lookup, mach = kin[k("lookup")].reshape(shape), kin[k("mach")].reshape(shape)
-        cl, cdrag, cm = aero.airfoil.coefficients(lookup, mach)
-        if aero.three_quarter_chord:
-            sign = np.where(kin[k("u_t")].reshape(shape) < 0.0, -1.0, 1.0)
-            slope = aero.airfoil.lift_slope(mach) * reversed_slope_factor(aero.airfoil, sign)
-        else:
-            slope = np.zeros(shape)
+        cl, cdrag, cm, slope = _aero_kernel.airfoil_at(
+            aero.airfoil, kin[k("lookup")].reshape(shape), kin[k("mach")].reshape(shape),
+            kin[k("u_t")].reshape(shape), aero.three_quarter_chord)
         out = np.empty((len(_aero_kernel.LOADS), n))
         f_sec, f_rot = np.empty((n, 3)), np.empty((n, 3))
         fl = np.zeros((n, _NF))

@@ -59,7 +59,6 @@ from rotorelastic.aero import (
     virtual_work_loads,
 )
 from rotorelastic.aero.kinematics import check_flight
-from rotorelastic.aero.loads import reversed_slope_factor
 from rotorelastic.beam import Blade, BladeModel, assemble, discretize
 from rotorelastic.beam.derive import FIELDS
 from rotorelastic.beam.kernels import contiguous
@@ -701,10 +700,8 @@ def _compiled_aero_loads(loops, rotor: RotorModel, controls: Controls, flight: F
         lam, float(flight.advance_ratio), float(rotor.speed_of_sound),
         aero.three_quarter_chord, kin, rot)
     k = {name: kin[i].reshape(batch) for i, name in enumerate(_aero_kernel.KINEMATICS)}
-    sign = np.where(k["u_t"] < 0.0, -1.0, 1.0)
-    cl, cd, cm = aero.airfoil.coefficients(k["lookup"], k["mach"])
-    slope = (aero.airfoil.lift_slope(k["mach"]) * reversed_slope_factor(aero.airfoil, sign)
-             if aero.three_quarter_chord else np.zeros(batch))
+    cl, cd, cm, slope = _aero_kernel.airfoil_at(aero.airfoil, k["lookup"], k["mach"], k["u_t"],
+                                                aero.three_quarter_chord)
     tip = (tip_loss_factor(rotor, flight) if rotor.tip_loss is TipLoss.PRANDTL
            else np.ones(model.weights.shape))
     assert rotor.aero_weight is not None
