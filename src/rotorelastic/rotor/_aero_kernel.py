@@ -15,6 +15,11 @@ section model is :class:`rotorelastic.aero.QuasiSteady` and the call has at leas
 ``beam.kernels.COMPILED_MIN_POINTS`` points; ``ROTORELASTIC_NUMBA=0`` switches them off.
 Compilation is cached on disk (``cache=True``): only the first process pays for it.
 
+:class:`CompiledLoads` runs the two loops and the airfoil between them with the inputs
+per station formed once; both compiled load paths (``rotor.model.aero_loads`` and the
+modal force of ``rotor._compiled_residual``) call it. An analytic airfoil is read in a
+third point loop (:func:`airfoil_at`), any other airfoil with its NumPy methods.
+
 Layout: instants i (``nq``) times Gauss points j (``m``) of the blade, point p = i m + j.
 Per-instant inputs are (nq,), per-station inputs (m,), per-point inputs (nq m, k).
 """
@@ -27,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from rotorelastic.aero.loads import SPEED_FLOOR
+from rotorelastic.beam.kernels import contiguous
 
 KINEMATICS = ("u_t", "u_p", "u_r", "speed", "inflow_angle", "alpha", "chordwise_velocity",
               "normal_wash", "normal_wash_rate", "pitch", "pitch_rate", "pitch_acceleration",
@@ -200,6 +206,68 @@ def loads_points(kin, rot, cl_air, cd, cm_air, slope, chord, xea, weight, tip, t
 
 
 _COMPILED: dict[str, Any] = {}
+
+
+class CompiledLoads:
+    """The two loops and the airfoil between them for one rotor and flight, the inputs per
+    station (undeformed axis, built-in pitch, chord, elastic axis, aerodynamic weight,
+    tip-loss factor ``tip`` (n_elements, n_gauss)) formed once.
+
+    Called with the section values s, s', s'' (nq m, 6) (s'' None: zero) of a batch of
+    instants and their control pitch, its rate and acceleration (nq,) and total inflow
+    (:meth:`inflow`), it returns the kinematics (len(KINEMATICS), nq m), the deformed
+    axes (nq m, 3, 3), the section loads (len(LOADS), nq m), the section force in the
+    section and in the hub-rotating frame (nq m, 3) and the field loads (nq m, 14) whose
+    slots ``slots`` (u, v_b, v_s, w_b, w_s, phi) the loads fill.
+    """
+
+    def __init__(self, rotor, flight, tip: np.ndarray, slots: np.ndarray):
+        from rotorelastic.frames import undeformed_to_rotating
+
+        beam = rotor.beam
+        self.rotor, self.flight, self.aero, self.slots = rotor, flight, rotor.aero, slots
+        self.stations = beam.weights.shape
+        hub = beam.blade.hub_length / beam.blade.radius
+        x = beam.geometry[:, 0]
+        self.tp = undeformed_to_rotating(beam.blade.precone)
+        self.origin = np.ascontiguousarray((hub + x)[:, None] * self.tp[:, 0])
+        self.radius = (hub + x).reshape(self.stations)
+        self.builtin = np.ascontiguousarray(beam.geometry[:, 1])
+        self.chord, self.xea, self.weight, self.tip = (
+            np.ascontiguousarray(a, dtype=float).ravel()
+            for a in (rotor.section_chord, rotor.section_elastic_axis, rotor.aero_weight, tip))
+
+    def inflow(self, psi: np.ndarray, induced: np.ndarray | None = None) -> np.ndarray:
+        """The total inflow ratio mu tan(alpha_s) + lambda_i (nq m,) at the points of the
+        instants ``psi``; ``induced`` (nq, n_elements, n_gauss): lambda_i there, if known."""
+        if induced is None:
+            grid = psi[:, None, None] * np.ones(self.stations)[None]
+            induced = self.flight.induced(self.radius[None], grid)
+        total = self.flight.advance_ratio * np.tan(self.flight.shaft_tilt) + induced
+        return contiguous(total, (len(psi), *self.stations)).ravel()
+
+    def __call__(self, loops, psi, pitch, pitch_rate, pitch_acceleration, lam, s, sd, sdd):
+        kinematics_points, loads_points = loops
+        rotor, aero = self.rotor, self.aero
+        n = len(s)
+        kin = np.empty((len(KINEMATICS), n))
+        rot = np.empty((n, 3, 3))
+        kinematics_points(s, sd, np.zeros((n, 6)) if sdd is None else sdd, self.origin,
+                          self.tp, self.builtin, self.chord, self.xea, psi, pitch, pitch_rate,
+                          pitch_acceleration, lam, float(self.flight.advance_ratio),
+                          float(rotor.speed_of_sound), aero.three_quarter_chord, kin, rot)
+        shape = (len(psi), *self.stations)
+        cl, cd, cm, slope = airfoil_at(aero.airfoil, kin[_K["lookup"]].reshape(shape),
+                                       kin[_K["mach"]].reshape(shape),
+                                       kin[_K["u_t"]].reshape(shape), aero.three_quarter_chord)
+        out = np.empty((len(LOADS), n))
+        f_sec, f_rot = np.empty((n, 3)), np.empty((n, 3))
+        fl = np.zeros((n, 14))
+        loads_points(kin, rot, *(contiguous(a, shape).ravel() for a in (cl, cd, cm, slope)),
+                     self.chord, self.xea, self.weight, self.tip, self.tp,
+                     float(rotor.air_density), aero.three_quarter_chord, aero.noncirculatory,
+                     self.slots, out, f_sec, f_rot, fl)
+        return kin, rot, out, f_sec, f_rot, fl
 
 
 def analytic_airfoil_points(alpha, mach, u_t, a0, compressible, mach_cap, zero_lift, cd0,

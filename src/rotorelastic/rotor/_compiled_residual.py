@@ -49,7 +49,6 @@ from rotorelastic.beam.model import (
     axial_inverse,
 )
 from rotorelastic.errors import SolutionError
-from rotorelastic.frames import undeformed_to_rotating
 from rotorelastic.rotor import _aero_kernel
 
 _NF = len(FIELDS)
@@ -72,7 +71,6 @@ class CompiledModalForce:
         check_flight(flight.advance_ratio, flight.shaft_tilt, rotor.speed_of_sound)
         self.rotor, self.controls, self.flight = rotor, controls, flight
         beam = rotor.beam
-        self.aero: QuasiSteady = rotor.aero
         self.stations = beam.weights.shape
         m = beam.weights.size
         self.m = m
@@ -91,19 +89,9 @@ class CompiledModalForce:
         # root springs k_s q and dampers C_s q' of the residual, projected on the basis
         self.spring_map = None if springs is None else springs[:, None] * phi
         self.damper_map = None if damping is None else np.ascontiguousarray(damping.T @ phi)
-        hub = beam.blade.hub_length / beam.blade.radius
-        x = beam.geometry[:, 0]
-        self.tp = undeformed_to_rotating(beam.blade.precone)
-        self.origin = np.ascontiguousarray((hub + x)[:, None] * self.tp[:, 0])
-        self.radius = (hub + x).reshape(self.stations)
-        self.builtin = np.ascontiguousarray(beam.geometry[:, 1])
-        self.chord = np.ascontiguousarray(rotor.section_chord, dtype=float).ravel()
-        self.xea = np.ascontiguousarray(rotor.section_elastic_axis, dtype=float).ravel()
-        self.weight = np.ascontiguousarray(rotor.aero_weight, dtype=float).ravel()
         tip = (tip_loss_factor(rotor, flight) if rotor.tip_loss is TipLoss.PRANDTL
                else np.ones(self.stations))
-        self.tip = np.ascontiguousarray(tip, dtype=float).ravel()
-        self.slots = load_slots
+        self.loads = _aero_kernel.CompiledLoads(rotor, flight, tip, load_slots)
         self.zero_row = np.zeros((1, _NF))
         self._instants: dict[bytes, dict[str, NDArray]] = {}
 
@@ -115,7 +103,7 @@ class CompiledModalForce:
         kept = self._instants.get(key)
         if kept is not None:
             return kept
-        rotor, controls, flight = self.rotor, self.controls, self.flight
+        rotor, controls = self.rotor, self.controls
         beam = rotor.beam
         nq = len(psi)
         pitch = np.ascontiguousarray(rotor.control_pitch(controls, psi), dtype=float)
@@ -124,14 +112,9 @@ class CompiledModalForce:
         geometry = np.broadcast_to(beam.geometry, (nq, *beam.geometry.shape)).copy()
         geometry[..., 2] = 1.0  # the nominal rotor speed
         geometry[..., 1] += pitch[:, None]
-        grid = psi[:, None, None] * np.ones(self.stations)[None]
-        induced = flight.induced(self.radius[None], grid)
-        lam = kernels.contiguous(flight.advance_ratio * np.tan(flight.shaft_tilt) + induced,
-                                 (nq, *self.stations)).ravel()
         kept = dict(pitch=pitch, rate=rate, acceleration=acceleration,
                     geometry=geometry.reshape(nq * self.m, -1),
-                    shift_pitch=(AXIAL_MOTION_STEP * rate)[None], lam=lam,
-                    no_acceleration=np.zeros((nq * self.m, 6)))
+                    shift_pitch=(AXIAL_MOTION_STEP * rate)[None], lam=self.loads.inflow(psi))
         if len(self._instants) >= _KEPT_INSTANTS:
             self._instants.pop(next(iter(self._instants)))
         self._instants[key] = kept
@@ -196,32 +179,11 @@ class CompiledModalForce:
     def _aero(self, loops, c: dict[str, NDArray], psi: NDArray, s: NDArray, sd: NDArray,
               sdd: NDArray | None):
         """The compiled quasi-steady loads (``rotor.model.aero_loads``) at the section
-        values s, s', s'' (points, 6): (kinematics, deformed axes, section loads, section
-        force, force in the hub-rotating frame, field loads)."""
-        kinematics_points, loads_points = loops
-        rotor, aero = self.rotor, self.aero
-        n = len(s)
-        kin = np.empty((len(_aero_kernel.KINEMATICS), n))
-        rot = np.empty((n, 3, 3))
-        kinematics_points(s, sd, c["no_acceleration"] if sdd is None else sdd, self.origin,
-                          self.tp, self.builtin, self.chord, self.xea, psi, c["pitch"],
-                          c["rate"], c["acceleration"], c["lam"],
-                          float(self.flight.advance_ratio), float(rotor.speed_of_sound),
-                          aero.three_quarter_chord, kin, rot)
-        k = _aero_kernel.KINEMATICS.index
-        shape = (len(psi), *self.stations)
-        cl, cdrag, cm, slope = _aero_kernel.airfoil_at(
-            aero.airfoil, kin[k("lookup")].reshape(shape), kin[k("mach")].reshape(shape),
-            kin[k("u_t")].reshape(shape), aero.three_quarter_chord)
-        out = np.empty((len(_aero_kernel.LOADS), n))
-        f_sec, f_rot = np.empty((n, 3)), np.empty((n, 3))
-        fl = np.zeros((n, _NF))
-        loads_points(kin, rot, *(kernels.contiguous(a, shape).ravel()
-                                 for a in (cl, cdrag, cm, slope)),
-                     self.chord, self.xea, self.weight, self.tip, self.tp,
-                     float(rotor.air_density), aero.three_quarter_chord, aero.noncirculatory,
-                     self.slots, out, f_sec, f_rot, fl)
-        return kin, rot, out, f_sec, f_rot, fl
+        values s, s', s'' (points, 6) of the instants ``psi`` (``_aero_kernel.
+        CompiledLoads``: kinematics, deformed axes, section loads, section force, force in
+        the hub-rotating frame, field loads)."""
+        return self.loads(loops, psi, c["pitch"], c["rate"], c["acceleration"], c["lam"], s,
+                          sd, sdd)
 
     def __call__(self, psi: NDArray, r: NDArray, rd: NDArray) -> NDArray | None:
         psi = np.atleast_1d(np.asarray(psi, dtype=float))

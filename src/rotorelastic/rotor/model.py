@@ -635,8 +635,7 @@ def aero_loads(
     loops = (_aero_kernel.compiled(nq * x.size) if type(rotor.aero) is QuasiSteady
              else None)
     if loops is not None:
-        return _compiled_aero_loads(loops, rotor, controls, flight, state, s, sd, sdd,
-                                    origin, tp, induced)
+        return _compiled_aero_loads(loops, rotor, controls, flight, state, s, sd, sdd, induced)
     position = s[..., :3] + origin
     velocity = sd[..., :3]
     acceleration = None if sdd is None else sdd[..., :3]
@@ -674,49 +673,24 @@ def aero_loads(
 
 def _compiled_aero_loads(loops, rotor: RotorModel, controls: Controls, flight: Flight,
                          state: BladeState, s: NDArray, sd: NDArray, sdd: NDArray | None,
-                         origin: NDArray, tp: NDArray, induced: NDArray) -> AeroLoads:
+                         induced: NDArray) -> AeroLoads:
     """:func:`aero_loads` of a :class:`QuasiSteady` model through the compiled point loops
-    of ``rotor._aero_kernel`` (the airfoil read with NumPy between them); the same
-    kinematics, section loads and field loads as the NumPy path to round-off."""
-    kinematics_points, loads_points = loops
+    of ``rotor._aero_kernel`` (``CompiledLoads``); the same kinematics, section loads and
+    field loads as the NumPy path to round-off."""
     check_flight(flight.advance_ratio, flight.shaft_tilt, rotor.speed_of_sound)
-    aero = rotor.aero
-    assert isinstance(aero, QuasiSteady)
-    model = rotor.beam
+    assert isinstance(rotor.aero, QuasiSteady)
     batch = s.shape[:-1]
-    n, m = int(np.prod(batch)), model.weights.size
-    chord = np.ascontiguousarray(rotor.section_chord, dtype=float).ravel()
-    xea = np.ascontiguousarray(rotor.section_elastic_axis, dtype=float).ravel()
-    lam = contiguous(flight.advance_ratio * np.tan(flight.shaft_tilt) + induced, batch).ravel()
-    kin = np.empty((len(_aero_kernel.KINEMATICS), n))
-    rot = np.empty((n, 3, 3))
-    rates = (controls.pitch_rate(state.psi), controls.pitch_acceleration(state.psi))
-    kinematics_points(
-        s.reshape(n, 6), sd.reshape(n, 6), np.zeros((n, 6)) if sdd is None
-        else sdd.reshape(n, 6), np.ascontiguousarray(origin).reshape(m, 3), tp,
-        np.ascontiguousarray(model.geometry[:, 1]), chord, xea, state.psi,
-        np.asarray(state.pitch, dtype=float),
-        *(contiguous(a, state.psi.shape) for a in rates),
-        lam, float(flight.advance_ratio), float(rotor.speed_of_sound),
-        aero.three_quarter_chord, kin, rot)
-    k = {name: kin[i].reshape(batch) for i, name in enumerate(_aero_kernel.KINEMATICS)}
-    cl, cd, cm, slope = _aero_kernel.airfoil_at(aero.airfoil, k["lookup"], k["mach"], k["u_t"],
-                                                aero.three_quarter_chord)
+    n = int(np.prod(batch))
     tip = (tip_loss_factor(rotor, flight) if rotor.tip_loss is TipLoss.PRANDTL
-           else np.ones(model.weights.shape))
-    assert rotor.aero_weight is not None
-
-    def flat(a: NDArray, shape: tuple[int, ...] = batch) -> NDArray:
-        return contiguous(a, shape).ravel()
-
-    out = np.empty((len(_aero_kernel.LOADS), n))
-    f_sec, f_rot = np.empty((n, 3)), np.empty((n, 3))
-    fl = np.zeros((n, len(FIELDS)))
-    stations = model.weights.shape
-    loads_points(kin, rot, flat(cl), flat(cd), flat(cm), flat(slope), chord, xea,
-                 flat(rotor.aero_weight, stations), flat(tip, stations), tp,
-                 float(rotor.air_density), aero.three_quarter_chord, aero.noncirculatory,
-                 _LOAD_SLOTS, out, f_sec, f_rot, fl)
+           else np.ones(rotor.beam.weights.shape))
+    compiled = _aero_kernel.CompiledLoads(rotor, flight, tip, _LOAD_SLOTS)
+    psi = state.psi
+    kin, rot, out, f_sec, f_rot, fl = compiled(
+        loops, psi, np.asarray(state.pitch, dtype=float),
+        contiguous(controls.pitch_rate(psi), psi.shape),
+        contiguous(controls.pitch_acceleration(psi), psi.shape), compiled.inflow(psi, induced),
+        s.reshape(n, 6), sd.reshape(n, 6), None if sdd is None else sdd.reshape(n, 6))
+    k = {name: kin[i].reshape(batch) for i, name in enumerate(_aero_kernel.KINEMATICS)}
     o = {name: out[i].reshape(batch) for i, name in enumerate(_aero_kernel.LOADS)}
     kinematics = SectionKinematics(
         **{name: k[name] for name in _aero_kernel.KINEMATICS[:13]},
@@ -914,7 +888,7 @@ def root_loads(
     loads = aero_loads(rotor, controls, flight, state)
     section = loads.section if sections is None else sections
     smap = rotor.section_map
-    nq, shape = len(state.psi), (len(state.psi), *rotor.beam.weights.shape, 6)
+    shape = (len(state.psi), *rotor.beam.weights.shape, 6)
     disp, vel, acc = ((x @ smap).reshape(shape)[..., :3] for x in (state.q, state.qd, state.qdd))
     root = summed_root_loads(rotor, state.psi, disp, vel, acc,
                              loads.kinematics.slope_rotation, loads.kinematics.pitch,
@@ -923,7 +897,6 @@ def root_loads(
         pf, pm_ = _point_inertial_loads(rotor.beam, state,
                                         float(rotor.beam.rotor_speed_ratio(None)))
         root = RootLoads(state.psi, root.force + pf, root.moment + pm_)
-    assert root.force.shape == (nq, 3)
     return root
 
 
