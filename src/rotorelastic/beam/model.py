@@ -1079,22 +1079,31 @@ def axial_stiffness_rate(
     return np.matmul(model._axial_integration.T, mapped.reshape((len(q), -1, on.shape[-1])))
 
 
-_FIELD_MAPS: dict[tuple[int, int], tuple[BladeModel, NDArray, NDArray]] = {}
+_KEPT: dict[tuple[str, tuple[int, ...]], tuple[tuple[object, ...], NDArray]] = {}
+
+
+def _kept(name: str, owners: tuple[object, ...], make: Callable[[], NDArray]) -> NDArray:
+    """``make()``, kept for the last few sets of ``owners`` (the objects it is made of,
+    held with it, so that their ids name it): a rotor's factors and basis are used at
+    every evaluation."""
+    key = (name, tuple(id(o) for o in owners))
+    kept = _KEPT.get(key)
+    if kept is None or any(a is not b for a, b in zip(kept[0], owners, strict=True)):
+        if len(_KEPT) > 32:
+            _KEPT.clear()
+        kept = (owners, make())
+        _KEPT[key] = kept
+    return kept[1]
 
 
 def _field_map_on(model: BladeModel, basis: NDArray) -> NDArray:
-    """The point field map on [basis, E_axial]: (points, 14, m + n_axial), kept for the
-    last few (model, basis) pairs (a rotor's basis is used at every linearization)."""
-    key = (id(model), id(basis))
-    kept = _FIELD_MAPS.get(key)
-    if kept is None or kept[0] is not model or kept[1] is not basis:
-        if len(_FIELD_MAPS) > 16:
-            _FIELD_MAPS.clear()
+    """The point field map on [basis, E_axial]: (points, 14, m + n_axial)."""
+    def make() -> NDArray:
         pfm = model._point_field_map
-        kept = (model, basis, np.ascontiguousarray(
-            np.concatenate([pfm @ basis, pfm[..., model.axial_dofs]], axis=-1)))
-        _FIELD_MAPS[key] = kept
-    return kept[2]
+        return np.ascontiguousarray(
+            np.concatenate([pfm @ basis, pfm[..., model.axial_dofs]], axis=-1))
+
+    return _kept("field map", (model, basis), make)
 
 
 AXIAL_TOLERANCE = 1e-12
@@ -1225,20 +1234,10 @@ def axial_motion(
     return q, qd, qdd
 
 
-_INVERSES: dict[int, tuple[NDArray, NDArray]] = {}
-
-
 def axial_inverse(factor: tuple) -> NDArray:
-    """K_aa^-1 of LU factors (the last few kept: a rotor's factor is used at every
-    evaluation; the factor is held with its inverse, so that its id names it)."""
+    """K_aa^-1 of LU factors (kept with the factors, see :func:`_kept`)."""
     lu = factor[0]
-    kept = _INVERSES.get(id(lu))
-    if kept is None or kept[0] is not lu:
-        if len(_INVERSES) > 16:
-            _INVERSES.clear()
-        kept = (lu, lu_solve(factor, np.eye(lu.shape[0])))
-        _INVERSES[id(lu)] = kept
-    return kept[1]
+    return _kept("inverse", (lu,), lambda: lu_solve(factor, np.eye(lu.shape[0])))
 
 
 def _axial_motion_compiled(kernel, model: BladeModel, batch: tuple[int, ...], p: _PointInputs,
