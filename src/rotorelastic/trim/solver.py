@@ -579,7 +579,8 @@ def trim(
         raise InputError("advance_ratio", mu,
                          "propulsive trim needs forward speed (mu >= 0.01); hover is a "
                          "wind-tunnel trim at zero shaft tilt")
-    names = _PROPULSIVE_NAMES if target.kind is TrimKind.PROPULSIVE else _WIND_NAMES
+    names: tuple[str, ...] = (_PROPULSIVE_NAMES if target.kind is TrimKind.PROPULSIVE
+                              else _WIND_NAMES)
     s = settings
     problem = _Problem(rotor, mu, target, s, correction)
     if problem.moments:
