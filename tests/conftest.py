@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import margins
 import pytest
 
 from rotorelastic.config import build_box, load_case_data, preset_layups, preset_materials
 from rotorelastic.config.build import material_from_spec
+
+margins.install()  # records how near each assertion comes to its bound, where asked
 
 
 @pytest.fixture(scope="session")

@@ -1,30 +1,36 @@
-"""Eigenvalue sensitivities of a stability point against central differences of the
-recomputed eigenvalues (``stability.sensitivity``).
+"""Eigenvalue sensitivities of a stability point against the eigenvalues recomputed from
+scratch (``stability.sensitivity``).
 
 The model rotor (the seed's Table 1, baseline layup, kim shear), propulsively trimmed at
 C_W/sigma = 0.08, mu = 0.35, 8 modes, 72 azimuths. For each kind of parameter the
 eigenvector-based derivative (dA by central differences of the linearization with a
 relative step of 1e-3, 0.1 for c_d0 and a0, or one-sided for parameters in which A is
-affine), propagated exactly through the Magnus product, is compared with a
-Richardson-extrapolated central difference of the eigenvalues recomputed from scratch
-(``linearize`` + ``floquet_stability`` of the perturbed rotor about the same
-equilibrium, at 1e-3 and 5e-4 of the parameter's scale). The extrapolation removes
-the h^2 curvature of the eigenvalues themselves (flap 1 sits on a real multiplier pair at
-this mu; its plain central difference at 1e-3 is off by 2e-3), so what is left is the
-first-order eigenvalue formula and the difference of A.
+affine), propagated exactly through the Magnus product, is compared with the derivative
+of the eigenvalues recomputed from scratch (``linearize`` + ``floquet_stability`` of the
+perturbed rotor about the same equilibrium) at 16 steps, +-(0.5, 1, ..., 4)e-3 of the
+parameter's scale: the first coefficient of the least-squares odd quintic through their
+antisymmetric parts. The quintic removes the curvature of the eigenvalues themselves
+(flap 1 sits on a real multiplier pair at this mu: a plain central difference at 1e-3
+is off by 4e-7 /rev for EI_flap, and a Richardson pair at 4e-3 and 8e-3 by 3e-4 /rev for
+the flap-lag coupling), and the 16 steps average the recomputation's rounding scatter
+instead of dividing it by one small step.
 
-Tolerance: 1e-4 of each derivative plus an absolute 1e-7 /rev on the normalized
-sensitivity (scale * d/dp). The absolute part is the noise floor of the linearization:
-its condensed axial DOF are solved by a chord iteration to 1e-12 and their rates
-differenced with a step of 1e-6, which leaves ~1e-10 /rev of irregular scatter in the
-recomputed damping; over steps of 5e-4 that is ~1e-7 /rev (measured: the normalized
-damping derivative with respect to EA, K[0,0], scatters by 5e-8 between steps).
+Tolerance: 1e-4 of each derivative plus FLOOR = 1e-7 /rev on the normalized sensitivity
+(scale * d/dp), set against the rounding scatter measured on this point over one and two
+BLAS threads and the compiled and NumPy kernels (``tests/tolerance_margins.py``, and the
+16-step fits themselves): the recomputed eigenvalues scatter about their quintic by up to
+1.4e-10 /rev; the sensitivity and the reference differ by at most 2.4e-9 /rev beyond
+1e-4 relative (K[0,3], two threads); the largest used fraction of a bound is 0.28 (EA,
+flap 1, NumPy kernels; 0.17 and 0.24 with the compiled kernels on one and two threads).
+The previous reference, a Richardson pair at 5e-4 and 1e-3, divided the same scatter by
+the smaller step and used up to 1.74 of this bound with the NumPy kernels.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from margins import within
 
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
@@ -58,17 +64,13 @@ from rotorelastic.stability.sensitivity import (
 )
 from rotorelastic.stability.trimmed import trimmed_stability
 from rotorelastic.study.analyses import stability_rotor
-from rotorelastic.threads import blas_threads, one_blas_thread
+from rotorelastic.threads import one_blas_thread
 
 RELATIVE = 1e-4
-FLOOR = 1e-7  # /rev on scale * d/dp: the linearization's noise floor (module docstring)
+FLOOR = 1e-7  # /rev on scale * d/dp: over three times the measured scatter (docstring)
 MU, CT_SIGMA = 0.35, 0.08
-
-
-@pytest.fixture(autouse=True)
-def _one_blas_thread():
-    with blas_threads(1):
-        yield
+EA_FLOOR = 3e-8  # /rev: EA's own check (test_extension_stiffness_sensitivity_relative_only)
+STEPS = np.arange(1, 9) * 0.5e-3  # of the parameter's scale, each taken +-
 
 
 @pytest.fixture(scope="module")
@@ -92,23 +94,27 @@ def _recomputed(rotor, pt, parameter, delta, method):
     return _nearest(floquet_stability(system, reference=res).exponents, res.exponents)
 
 
-def _richardson(rotor, pt, parameter, method):
-    def central(h):
-        return (_recomputed(rotor, pt, parameter, h, method)
-                - _recomputed(rotor, pt, parameter, -h, method)) / (2 * h)
+def _reference(rotor, pt, parameter, method):
+    """d eta / dp from the recomputed eigenvalues: the linear coefficient of the
+    least-squares odd quintic through (eta(+h) - eta(-h)) / 2 at the 8 steps h (fitted in
+    the relative step h / scale, which keeps the powers of comparable size)."""
+    scale = parameter.scale(rotor)
+    odd = np.array([(_recomputed(rotor, pt, parameter, step * scale, method)
+                     - _recomputed(rotor, pt, parameter, -step * scale, method)) / 2
+                    for step in STEPS])
+    powers = np.stack([STEPS, STEPS**3, STEPS**5], axis=1)
+    slope = np.linalg.lstsq(powers, np.concatenate([odd.real, odd.imag], axis=1),
+                            rcond=None)[0][0]
+    n = odd.shape[1]
+    return (slope[:n] + 1j * slope[n:]) / scale
 
-    h = 1e-3 * parameter.scale(rotor)
-    return (4 * central(h / 2) - central(h)) / 3
 
-
-def _check(rotor, pt, sens, parameter, method):
-    d_eta = _richardson(rotor, pt, parameter, method)
+def _check(rotor, pt, sens, parameter, method, floor=FLOOR):
+    d_eta = _reference(rotor, pt, parameter, method)
     scale = parameter.scale(rotor)
     for got, want in ((sens.d_damping[0], -d_eta.real), (sens.d_frequency[0], d_eta.imag)):
-        err = np.abs(got - want) * scale
-        allowed = RELATIVE * np.abs(want) * scale + FLOOR
-        assert np.all(err <= allowed), (
-            f"{parameter.name}: normalized error {err} > {allowed} (modes {sens.labels})")
+        within(np.abs(got - want) * scale, RELATIVE * np.abs(want) * scale + floor,
+               f"{parameter.name}, normalized (modes {sens.labels})")
 
 
 KINDS = [  # one of each kind
@@ -122,7 +128,7 @@ KINDS = [  # one of each kind
     ModalDamping(ModeKind.LAG),
 ]
 MORE = [
-    StiffnessEntry(0, 0),  # extension EA: within the floor only (see the xfail below)
+    StiffnessEntry(0, 0),  # extension EA (also against a smaller floor, below)
     StiffnessEntry(4, 4),  # flap bending EI
     StiffnessEntry(5, 5),  # lag bending EI
     StiffnessEntry(3, 3),  # torsion GJ
@@ -148,29 +154,47 @@ def test_floquet_sensitivity_matches_recomputed_eigenvalues(point, parameter):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason=(
-    "below the noise floor: EA's normalized damping derivatives are 1e-5 to 1e-3 /rev, so "
-    "1e-4 relative asks 1e-9 to 1e-7, while both the eigenvector derivative and the "
-    "Richardson reference scatter by ~1e-8 between roundings of the same model (lag 1 "
-    "derivative -7.9133e-5 with the NumPy quasi-steady loads, -7.9146e-5 with the compiled "
-    "ones; reference -7.9153e-5 and -7.9133e-5); errors measured 4e-10 to 1.7e-7 against "
-    "bounds 2e-9 to 1e-7, two or three of eight modes over"))
 def test_extension_stiffness_sensitivity_relative_only(point):
-    """EA to 1e-4 relative without the noise floor (it is met with the floor above).
+    """EA's damping derivatives to 1e-4 relative with a floor of EA_FLOOR alone.
 
-    It missed (a scatter of 5e-4 of the lag 1 derivative between difference steps) while
-    the condensed axial rates were the difference of two converged axial solves (chord
-    tolerance 1e-12 over a step of 1e-6); with the axial motion taken in one exact chord
-    step (the axial rows are linear in the axial DOF, ``beam.model.axial_motion``) it
-    held for one rounding of the model; other roundings (the compiled quasi-steady loads,
-    the residual integrated in one product) scatter by about as much as the bound."""
+    EA's normalized damping derivatives are small (1e-5 to 6e-4 /rev), so the floor of
+    the other parameters would be most of the bound. This check held only as a non-strict
+    xfail while the perturbed rotor kept the unperturbed blade's factor of the axial
+    tangent K_aa: the chord iteration still converged the axial DOF, but their rates (one
+    chord step along the motion) came out in error by the relative change of EA, which
+    moved the lag 1 derivative from -1.039e-4 to -7.91e-5 /rev, flipped flap 1's sign
+    (+6.2e-4 to -1.0e-3 /rev) and made the recomputed eigenvalues scatter by 4e-10 /rev
+    (``RotorModel.with_beam`` now forms the factor of the new beam). Measured since, over
+    one and two BLAS threads and both kernel paths: flap 1, the least separated mode, is
+    2.8e-8 to 4.5e-8 /rev off (its relative part of the bound is 6.2e-8), the others at
+    most 1.5e-8; with EA_FLOOR = 3e-8 at most 0.49 of a bound is used."""
     rotor, _, pt = point
     parameter = StiffnessEntry(0, 0)
     sens = point_sensitivity(rotor, pt, [parameter])
-    d_eta = _richardson(rotor, pt, parameter, StabilityMethod.FLOQUET)
+    d_eta = _reference(rotor, pt, parameter, StabilityMethod.FLOQUET)
     scale = parameter.scale(rotor)
-    err = np.abs(sens.d_damping[0] + d_eta.real) * scale
-    assert np.all(err <= RELATIVE * np.abs(d_eta.real) * scale + 1e-9)
+    within(np.abs(sens.d_damping[0] + d_eta.real) * scale,
+           RELATIVE * np.abs(d_eta.real) * scale + EA_FLOOR, "EA, normalized damping")
+
+
+def test_a_changed_beam_has_the_axial_factor_of_its_own_stiffness(point):
+    """The perturbed rotor's condensation factor is that of the perturbed beam's K_aa,
+    not the unperturbed one (the cause of the old EA scatter, above)."""
+    from scipy.linalg import lu_solve
+
+    from rotorelastic.beam import assemble
+    from rotorelastic.beam.model import formed
+
+    rotor, _, _ = point
+    changed = StiffnessEntry(0, 0).perturbed(rotor, 0.01 * StiffnessEntry(0, 0).scale(rotor))
+    zero = np.zeros_like(rotor.q0)
+    pitch = rotor.reference_pitch - rotor.builtin_pitch_075
+    k_aa = formed(assemble(changed.beam, rotor.q0, zero, zero, pitch=pitch).stiffness)[
+        np.ix_(rotor.axial, rotor.axial)]
+    rhs = np.arange(1.0, k_aa.shape[0] + 1)
+    np.testing.assert_allclose(k_aa @ lu_solve(changed.axial_lu, rhs), rhs, rtol=1e-12)
+    old = k_aa @ lu_solve(rotor.axial_lu, rhs)
+    assert np.max(np.abs(old - rhs)) > 1e-3 * np.max(rhs)  # the old factor is 1 % off
 
 
 @pytest.mark.parametrize("parameter", [

@@ -272,6 +272,19 @@ class RotorModel:
         b = self.beam
         return (b.geometry[:, 0] + b.blade.hub_length / b.blade.radius).reshape(b.weights.shape)
 
+    def with_beam(self, **changes) -> RotorModel:
+        """The rotor with fields of its beam replaced (section constants, geometry, damping)
+        about the same steady state ``q0`` and basis, the factor of its condensed axial
+        tangent formed again for the new beam. The chord step of the axial motion is the
+        exact equilibrium only with the K_aa of the beam in use: a stale factor converges
+        the axial DOF by iterating, but leaves their rates in error by the relative change
+        of EA."""
+        beam = dataclasses.replace(self.beam, **changes)
+        pitch = self.reference_pitch - float(beam.blade.pitch_at(0.75 * beam.blade.radius))
+        zero = np.zeros_like(self.q0)
+        system = assemble(beam, self.q0, zero, zero, pitch=pitch)
+        return dataclasses.replace(self, beam=beam, axial_lu=_axial_factor(system, self.axial))
+
     @property
     def builtin_pitch_075(self) -> float:
         """Built-in pitch (root pitch + pretwist) at 0.75 R (rad)."""
@@ -486,13 +499,19 @@ def build_rotor(
         reference_pitch=float(reference_pitch),
         flap_inertia=float(flap_inertia),
         axial=axial,
-        axial_lu=lu_factor(formed(system.stiffness)[np.ix_(axial, axial)]),
+        axial_lu=_axial_factor(system, axial),
         section_chord=section_chord,
         section_elastic_axis=section_ea,
         aero_weight=aero_weight,
         axial_treatment=AxialTreatment(axial_treatment),
         tip_loss=TipLoss(tip_loss),
     )
+
+
+def _axial_factor(system, axial: NDArray) -> tuple:
+    """LU factors of the axial tangent K_aa of an assembled blade system (the same at any
+    state: the axial rows are linear in the axial DOF)."""
+    return lu_factor(formed(system.stiffness)[np.ix_(axial, axial)])
 
 
 def _with_modal_damping(model: BladeModel, modes: Modes, damping, axial: NDArray) -> NDArray:

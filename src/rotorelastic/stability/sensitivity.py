@@ -171,10 +171,6 @@ class Parameter(Protocol):
     def perturbed(self, rotor: RotorModel, delta: float) -> RotorModel: ...
 
 
-def _with_beam(rotor: RotorModel, **changes) -> RotorModel:
-    return dataclasses.replace(rotor, beam=dataclasses.replace(rotor.beam, **changes))
-
-
 def _gauss_radii(rotor: RotorModel) -> FloatArray:
     """Radial stations r (m) of the beam's Gauss points."""
     b = rotor.beam
@@ -255,7 +251,7 @@ class StiffnessEntry:
         column = STIFFNESS_ENTRIES.index((self.i, self.j))
         stiffness = rotor.beam.stiffness.copy()
         stiffness[:, column] += delta * _nondim_stiffness(unit, rotor.beam.scales)[self.i, self.j]
-        return _with_beam(rotor, stiffness=stiffness)
+        return rotor.with_beam(stiffness=stiffness)
 
 
 @dataclass(frozen=True)
@@ -309,7 +305,7 @@ class ShearCorrection:
             k[self.direction] += delta
             rows.append(_nondim_stiffness(corrected_stiffness(p.uniform_stiffness, (k[0], k[1])),
                                           scales)[iu])
-        return _with_beam(rotor, stiffness=np.array(rows))
+        return rotor.with_beam(stiffness=np.array(rows))
 
 
 @dataclass(frozen=True)
@@ -360,7 +356,7 @@ class Precone:
         geometry, points = b.geometry.copy(), b.point_geometry.copy()
         geometry[:, 4] += delta
         points[:, 4] += delta
-        return _with_beam(rotor, blade=blade, geometry=geometry, point_geometry=points)
+        return rotor.with_beam(blade=blade, geometry=geometry, point_geometry=points)
 
 
 @dataclass(frozen=True)
@@ -390,7 +386,7 @@ class Pretwist:
         geometry[:, 1] = blade.pitch_at(blade.hub_length + geometry[:, 0] * length)
         if len(points):
             points[:, 1] = blade.pitch_at(blade.hub_length + points[:, 0] * length)
-        return _with_beam(rotor, blade=blade, geometry=geometry, point_geometry=points)
+        return rotor.with_beam(blade=blade, geometry=geometry, point_geometry=points)
 
 
 def _airfoil_field(rotor: RotorModel, field: str, name: str):
@@ -498,7 +494,7 @@ class ModalDamping:
         bare = dataclasses.replace(rotor.beam, damping_matrix=None)
         c = 2.0 * _with_modal_damping(bare, rotor.modes, half, rotor.axial)
         base = rotor.beam.damping_matrix
-        return _with_beam(rotor, damping_matrix=delta * c if base is None else base + delta * c)
+        return rotor.with_beam(damping_matrix=delta * c if base is None else base + delta * c)
 
 
 def standard_parameters(rotor: RotorModel) -> tuple[Parameter, ...]:
