@@ -9,6 +9,10 @@ with the compiled kernels; the NumPy path gives the same to round-off
 about 2e-9 of path dependence in a damping (at the earlier 1e-7 it was 2e-7, too much for
 a 1e-8 guard; the re-pin moved no damping by more than 1.9e-7). Regenerate them only for
 a deliberate change of the model, and say so in the commit.
+
+Margin, measured with ``tests/tolerance_margins.py`` over one and two BLAS threads and the
+compiled and NumPy kernels, with the locked libraries: at most 0.13 of the bound used
+(the Pitt–Peters modes, baseline at mu = 0.3), the three runs apart by at most 0.03 of it.
 """
 
 from __future__ import annotations

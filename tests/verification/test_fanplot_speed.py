@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from margins import within
 
 from rotorelastic.beam import Blade, assemble, discretize
 from rotorelastic.modes import fan_plot, rotating_modes
@@ -132,7 +133,22 @@ def test_fan_plot_equals_rotating_modes_at_each_speed(name):
         np.testing.assert_allclose(fan.fractions[i], modes.fractions, atol=1e-8)
 
 
+def _backward_error(k, x, b):
+    """Normwise backward error ||K x - b|| / (||K|| ||x|| + ||b||), infinity norms, per row."""
+    r = np.abs(np.einsum("...ij,...j->...i", k, x) - b).max(axis=-1)
+    return r / (np.abs(k).sum(axis=-1).max(axis=-1) * np.abs(x).max(axis=-1)
+                + np.abs(b).max(axis=-1))
+
+
 def test_batched_band_solve_equals_the_dense_solve():
+    """The band LU solves the tangents as stably as LAPACK's dense solve, and the two agree.
+
+    The tangents have a condition number of ~1e9 (EA against the bending stiffness), so
+    entries of two stable solutions may differ by far more than 1e-10 of themselves: an
+    elementwise rtol of 1e-10 failed on one BLAS thread (3.3e-10 on an entry of 4.7, with
+    the largest entry 1e3). What round-off bounds is the backward error, measured at most
+    3e-19 for both solvers on one and two threads (bound: machine epsilon, 2.2e-16), and
+    the normwise difference, measured at most 2.7e-12 of the largest entry (bound 1e-10)."""
     model = discretize(_coupled())
     speeds = np.linspace(0.2, 1.2, 6) * model.scales.rotor_speed
     tangent = assemble(model, newton(model, speeds)[0], rotor_speed=speeds,
@@ -140,9 +156,14 @@ def test_batched_band_solve_equals_the_dense_solve():
     b = np.random.default_rng(1).normal(size=(len(speeds), model.n_dof))
     got = tangent_solver(tangent)(b)
     want = np.linalg.solve(tangent, b[..., None])[..., 0]
-    np.testing.assert_allclose(got, want, rtol=1e-10, atol=1e-12 * np.abs(want).max())
     single = tangent_solver(tangent[2])(b[2])
-    np.testing.assert_allclose(single, want[2], rtol=1e-10, atol=1e-12 * np.abs(want).max())
+    eps = np.finfo(float).eps
+    within(_backward_error(tangent, got, b), eps, "band solve, backward error")
+    within(_backward_error(tangent, want, b), eps, "dense solve, backward error")
+    within(_backward_error(tangent[2], single, b[2]), eps, "single band solve, backward error")
+    scale = np.abs(want).max()
+    within(np.abs(got - want).max(), 1e-10 * scale, "band against dense, normwise")
+    within(np.abs(single - want[2]).max(), 1e-10 * scale, "single against dense, normwise")
 
 
 @pytest.mark.parametrize("name", list(BLADES))
