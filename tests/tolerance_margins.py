@@ -10,7 +10,8 @@ two BLAS threads, and one thread with the NumPy kernels instead of the compiled 
 (``ROTORELASTIC_NUMBA=0``). For each assertion (test and line) the report gives the worst
 used fraction over the runs (1 is the bound), the spread between runs, and the room left
 in units of that spread: an assertion whose spread is a large part of its remaining room
-fails on some machine. Exit status 1 if any recorded assertion failed.
+fails on some machine. Exit status 1 if an assertion passes in one run and fails in
+another.
 """
 
 from __future__ import annotations
@@ -58,21 +59,31 @@ def load(path: Path) -> dict[tuple[str, str], list[float]]:
 
 
 def report(runs: dict[str, Path], top: int) -> int:
+    """Print the tables; 1 if an assertion that passes in one run fails in another.
+
+    A comparison that is meant to fail (``assert x != approx(y)``) or one inside an xfail
+    test records a used fraction above 1 in every run: counted, left out of the tables."""
     tables = {name: load(path) for name, path in runs.items() if path.exists()}
     keys = sorted(set().union(*tables.values())) if tables else []
     rows = []
-    failed = 0
+    always_over = flaky = 0
     for key in keys:
-        ratios = [t[key][0] for t in tables.values() if key in t]
-        failed += any(not t[key][1] for t in tables.values() if key in t)
+        seen = [t[key] for t in tables.values() if key in t]
+        passed = [ok for _, ok in seen]
+        if not any(passed):
+            always_over += 1
+            continue
+        if not all(passed):
+            flaky += 1
+        ratios = [ratio for ratio, _ in seen]
         worst, spread = max(ratios), max(ratios) - min(ratios)
         room = 1.0 - worst
         rows.append((worst, spread, room / spread if spread > 0 else math.inf, key))
-    n = sum(len(t) for t in tables.values())
-    print(f"\n{len(keys)} assertion sites over {len(tables)} runs ({n} recorded); "
-          f"{failed} failed in some run")
+    print(f"\n{len(keys)} assertion sites over {len(tables)} runs; {len(rows)} pass in some "
+          f"run, {flaky} of them fail in another; {always_over} never within their bound "
+          "(negated comparisons, xfail tests)")
     if not rows:
-        return int(failed > 0)
+        return int(flaky > 0)
     rows.sort(key=lambda r: -r[0])
     print(f"\nWorst used fraction of the bound (1 = at the bound), top {top}:\n")
     print("| used | spread between runs | room / spread | test | line |")
@@ -85,7 +96,7 @@ def report(runs: dict[str, Path], top: int) -> int:
     print("|---|---|---|---|---|")
     for worst, spread, k, (test, site) in tight:
         print(f"| {k:.3g} | {worst:.3g} | {spread:.2g} | {test} | {site} |")
-    return int(failed > 0)
+    return int(flaky > 0)
 
 
 def main(argv: list[str] | None = None) -> int:
