@@ -21,6 +21,7 @@ from rotorelastic.stability.linearize import (
     first_order,
     linearize,
     select_modes,
+    system_from_matrices,
     tangent_jacobian,
 )
 
@@ -66,15 +67,43 @@ def test_tangent_jacobian_matches_seam_differences(setting):
         assert miss <= noise, (miss, noise)
 
 
+def _central_seam_system(rotor, controls, flight, response, samples, step):
+    """The first-order system of the seam's central differences: the modal residual
+    differenced at +-step (``modal_jacobian`` at step and -step, averaged)."""
+    psi = np.arange(samples) * 2 * np.pi / samples
+    r, rd = response.evaluate(psi)
+    kp, cp = modal_jacobian(rotor, controls, flight, step=step)(psi, r, rd)
+    km, cm = modal_jacobian(rotor, controls, flight, step=-step)(psi, r, rd)
+    return system_from_matrices(
+        rotor, psi, first_order(rotor.modal_mass, (kp + km) / 2, (cp + cm) / 2))
+
+
 def test_damping_of_both_linearizations_agrees(setting):
+    """The tangent linearization's Floquet dampings and frequencies equal those of central
+    differences of the seam (the whole modal residual) at steps 1e-5 and 1e-6.
+
+    The seam linearization itself (``Linearization.SEAM``, forward differences at 1e-7) is
+    no reference to round-off: its damping moves by 9e-6 to 3.1e-5 when its step changes
+    tenfold, so the bound of 1e-5 it was held to sat at its own noise (0.66 of it used on
+    one BLAS thread, 0.29 on two). Central differences at 1e-5 and 1e-6 agree with the
+    tangent form to 7.5e-8 to 9e-8 in damping and 1.2e-7 to 2.7e-7 in frequency (per rev)
+    on one and two threads: bound 1e-6. Larger steps leave the smooth range of the residual
+    at this point (3e-5: frequencies off by 1.2e-3). The forward seam is held to its labels
+    and to 1e-4, a bound that catches a wrong linearization, not its rounding."""
     rotor, controls, flight = setting
     eq = periodic_equilibrium(rotor, controls, flight)
     a = floquet_stability(linearize(rotor, controls, flight, eq.response, samples=36))
+    for step in (1e-5, 1e-6):
+        c = floquet_stability(_central_seam_system(rotor, controls, flight, eq.response, 36,
+                                                   step))
+        assert c.labels == a.labels
+        np.testing.assert_allclose(a.damping, c.damping, rtol=0, atol=1e-6)
+        np.testing.assert_allclose(a.frequency, c.frequency, rtol=0, atol=1e-6)
     b = floquet_stability(linearize(rotor, controls, flight, eq.response, samples=36,
                                     method=Linearization.SEAM))
     assert a.labels == b.labels
-    np.testing.assert_allclose(a.damping, b.damping, atol=1e-5)
-    np.testing.assert_allclose(a.frequency, b.frequency, atol=1e-5)
+    np.testing.assert_allclose(a.damping, b.damping, rtol=0, atol=1e-4)
+    np.testing.assert_allclose(a.frequency, b.frequency, rtol=0, atol=1e-4)
 
 
 def test_first_order_form_is_eq_11():
