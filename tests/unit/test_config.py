@@ -120,3 +120,19 @@ def test_matrix_section_from_another_tool():
 def test_unknown_preset_lists_known():
     with pytest.raises(InputError, match="model_rotor"):
         load_case_data({"preset": "bo105x"})
+
+
+def test_solidity_is_derived_and_a_given_one_is_checked():
+    """rotor.solidity is N c / (pi R); a value given is used only as a check (1 %)."""
+    import math
+
+    case = load_case_data({"preset": "model_rotor"})
+    r = case.rotor
+    assert r.derived_solidity == pytest.approx(4 * 3.70 / (math.pi * 52.8), rel=1e-12)
+    assert r.solidity == 0.089  # the seed's Table 1, within 0.25 % of the derived 0.0892
+    for value in (0.3, 0.088):
+        with pytest.raises(InputError, match=r"rotor\.solidity.*0\.08922"):
+            load_case_data({"preset": "model_rotor", "rotor": {"solidity": value}})
+    omitted = load_case_data({"preset": "model_rotor", "rotor": {"solidity": None}})
+    assert omitted.rotor.solidity is None
+    assert omitted.rotor.derived_solidity == r.derived_solidity

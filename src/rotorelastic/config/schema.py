@@ -7,6 +7,7 @@ input; :mod:`rotorelastic.config.build` turns them into the physics objects.
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Literal
 
 from pydantic import (
@@ -244,6 +245,14 @@ class BladeSpec(Strict):
     )
 
 
+def _solidity(data: dict) -> float | None:
+    """N c / (pi R) of the fields validated so far, or None where one is missing."""
+    try:
+        return data["blades"] * data["chord"] / (math.pi * data["radius"])
+    except (KeyError, TypeError):
+        return None
+
+
 class RotorSpec(Strict):
     """Main rotor (the seed's Table 1). Bounds are physical: a rotor of 1 to 20 blades, a
     radius up to 100 m, a tip speed below 700 m/s, a chord and a hub length below the
@@ -254,7 +263,9 @@ class RotorSpec(Strict):
     chord: Length = Field(gt=0.0)
     rotor_speed: AngularVelocity = Field(gt=0.0)
     lock_number: float = Field(gt=0, le=50.0)
-    solidity: float = Field(gt=0, lt=1)
+    solidity: float | None = Field(
+        None, gt=0, lt=1, description="N c / (pi R), derived from blades, chord and radius; "
+        "a value given must agree with it within 1 %")
     hub_length: Length = Field(0.0, ge=0.0)
     precone: Angle = Field(0.0, ge=-0.5236, le=0.5236, description="|precone| <= 30 deg")
     pretwist: Angle = Field(0.0, ge=-1.5708, le=1.5708, description="|pretwist| <= 90 deg")
@@ -277,6 +288,23 @@ class RotorSpec(Strict):
                 {"radius": f"{radius:.6g}"},
             )
         return value
+
+    @field_validator("solidity")
+    @classmethod
+    def _solidity_of_the_blades(cls, value: float | None, info: ValidationInfo) -> float | None:
+        derived = _solidity(info.data)
+        if value is not None and derived is not None and abs(value / derived - 1) > 0.01:
+            raise PydanticCustomError(
+                "solidity", "differs from N c / (pi R) = {derived} of the blades, chord and "
+                "radius by more than 1 % (leave it out: it is derived)",
+                {"derived": f"{derived:.5g}"},
+            )
+        return value
+
+    @property
+    def derived_solidity(self) -> float:
+        """N c / (pi R): the solidity every analysis uses."""
+        return self.blades * self.chord / (math.pi * self.radius)
 
     @field_validator("rotor_speed")
     @classmethod

@@ -75,7 +75,7 @@ def _table1() -> str:
         ["Chord c, in.", f"{r.chord / inch:.2f}"],
         ["Rotor speed, rpm", f"{to_unit(r.rotor_speed, 'rad/s', 'rpm'):.0f}"],
         ["Lock number", f"{r.lock_number}"],
-        ["Solidity", f"{r.solidity}"],
+        ["Solidity N c / (pi R)", f"{r.derived_solidity:.4f}"],
         ["Thrust ratio C_T/sigma", f"{flight.ct_sigma}"],
         ["Hub length x_hub/R", f"{r.hub_length / r.radius:.3f}"],
         ["Precone, deg", f"{to_unit(r.precone, 'rad', 'deg'):.0f}"],
