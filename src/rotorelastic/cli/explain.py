@@ -154,8 +154,8 @@ def explain(
 
     if not (math.isfinite(mu) and 0.0 <= mu <= 0.5):
         raise InputError("--mu", mu, "an advance ratio within [0, 0.5]")
-    if ct_sigma is not None and not (math.isfinite(ct_sigma) and 0.0 < ct_sigma <= 0.3):
-        raise InputError("--ct-sigma", ct_sigma, "C_W/sigma within (0, 0.3]")
+    if ct_sigma is not None and not (math.isfinite(ct_sigma) and 0.0 <= ct_sigma <= 0.3):
+        raise InputError("--ct-sigma", ct_sigma, "C_W/sigma within [0, 0.3]")
     if top < 1:
         raise InputError("--top", top, "at least 1")
     output_path("--plot", plot, PLOT_SUFFIXES)

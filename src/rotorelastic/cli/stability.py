@@ -39,11 +39,22 @@ AERO_CHOICES = ("quasi-steady", "unsteady", "dynamic-stall")
 def _range(name: str, text: str) -> np.ndarray:
     """Advance ratios (0 to 1) or thrust coefficients C_T/sigma (0 to 0.3)."""
     if name == "--ct-sigma":
-        values = parse_range(name, text, 0.0, 0.3)
-        if values.min() <= 0.0:
-            raise InputError(name, text, "C_T/sigma > 0")
-        return values
+        return parse_range(name, text, 0.0, 0.3)
     return parse_range(name, text, 0.0, 1.0)
+
+
+def _zero_thrust_in_hover_only(cts: np.ndarray, mus: np.ndarray, trim_kind: str,
+                               text: str | None) -> None:
+    """C_T/sigma = 0 (flat pitch) is a hover or wind-tunnel point: a propulsive trim in
+    forward flight needs the thrust that carries the weight. Checked before any point."""
+    from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO
+
+    if (trim_kind == str(TrimChoice.PROPULSIVE) and cts.min() <= 0.0
+            and mus.max() >= HOVER_ADVANCE_RATIO):
+        raise InputError("--ct-sigma", text if text is not None else 0.0,
+                         f"C_T/sigma > 0 where mu >= {HOVER_ADVANCE_RATIO} (a propulsive "
+                         "trim's thrust carries the weight); zero thrust in hover, or with "
+                         "--trim wind-tunnel")
 
 
 def _enum(name: str, value: str, kind: type, allowed: str):
@@ -136,6 +147,7 @@ def stability(
                      else TrimChoice.PROPULSIVE)
         if aero != "quasi-steady":
             trim_note = " (the default with unsteady aerodynamics)"
+    _zero_thrust_in_hover_only(cts, mus, str(trim_kind), ct_sigma)
     rows = stability_rows(cfg, mus, cts, aero, shear_model, how, str(trim_kind),
                           progress=not json_out, inflow=None if inflow is None else str(inflow),
                           dynamic_inflow=None if dynamic_inflow is None else str(dynamic_inflow),

@@ -333,7 +333,9 @@ class VehicleSpec(Strict):
 
 
 class FlightSpec(Strict):
-    ct_sigma: float = Field(gt=0, lt=0.3)
+    ct_sigma: float = Field(
+        ge=0, lt=0.3, description="Thrust (weight) coefficient over solidity; 0 (flat pitch) "
+        "in hover only, where the rotor is trimmed as in a wind tunnel")
     advance_ratio: float = Field(0.0, ge=0, le=1.0)
     inflow: Literal["drees", "uniform", "pitt-peters", "peters-he"] = Field(
         "drees", description="Steady inflow of the trim and the periodic response: Glauert "

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from rotorelastic.errors import SolutionError
+from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.response.timefe import PeriodicSolution, TimeMesh, periodic_response
 from rotorelastic.rotor import (
     Controls,
@@ -106,8 +106,20 @@ def drag_shaft_tilt(
         C_T (-).
     flat_plate_area : float
         f / (pi R^2) (-).
+
+    Raises
+    ------
+    InputError
+        Zero thrust in forward flight, where no tilt balances the drag.
     """
-    return float(np.arctan(0.5 * advance_ratio**2 * flat_plate_area / thrust_coefficient))
+    drag = 0.5 * advance_ratio**2 * flat_plate_area
+    if drag == 0.0:
+        return 0.0  # hover (or no drag): no tilt, whatever the thrust
+    if not thrust_coefficient > 0.0:
+        raise InputError("ct_sigma", thrust_coefficient,
+                         "C_T > 0 in forward flight, where the shaft tilts to balance the "
+                         "drag (tan a = D / T); zero thrust in hover")
+    return float(np.arctan(drag / thrust_coefficient))
 
 
 def analyse(

@@ -164,6 +164,9 @@ _PROPULSIVE_NAMES = ("collective", "cosine", "sine", "tail_rotor", "shaft_tilt",
 _WIND_NAMES = ("collective", "cosine", "sine")
 _MOMENT_NAMES = ("cl_inflow", "cm_inflow")
 INFLOW_NAMES = ("ct_inflow", *_MOMENT_NAMES)
+THRUST_SCALE_FLOOR = 0.01
+"""C_T / sigma below which the trim residual is scaled by this thrust instead of the
+target's (a zero-thrust, flat-pitch trim has no thrust to scale by)."""
 """Trim variables that are inflow loads by C_W (-), not angles."""
 
 
@@ -325,6 +328,9 @@ class _Problem:
         self.rotor, self.mu, self.target, self.s = rotor, mu, target, settings
         self.correction = correction
         self.weight = rotor.solidity * target.ct_sigma
+        # the scale of the residual's forces and moments and of the inflow-moment unknowns:
+        # the thrust, or that of C_T / sigma = THRUST_SCALE_FLOOR below it (zero thrust)
+        self.scale = rotor.solidity * max(target.ct_sigma, THRUST_SCALE_FLOOR)
         self.nodal: NDArray | None = None
         self.x_nodal: NDArray | None = None  # the trim variables of ``nodal``
         self.sensitivity: NDArray | None = None  # d nodal / dx of the last Jacobian
@@ -356,8 +362,8 @@ class _Problem:
         inflow: InducedInflow
         if isinstance(self.s.inflow, PittPetersSteady):
             k = self.n_base
-            inflow = self.s.inflow.distribution(ct, mu, tilt, float(x[k]) * self.weight,
-                                                float(x[k + 1]) * self.weight)
+            inflow = self.s.inflow.distribution(ct, mu, tilt, float(x[k]) * self.scale,
+                                                float(x[k + 1]) * self.scale)
         else:
             inflow = self.s.inflow.distribution(ct, mu, tilt)
         return Flight(mu, tilt, inflow)
@@ -432,12 +438,12 @@ class _Problem:
             k = self.n_base
             cl, cm = aerodynamic_moments(rotor, controls, flight,
                                          resp.state(psi) if state is None else state)
-            extra = np.array([x[k] - cl / self.weight, x[k + 1] - cm / self.weight])
+            extra = np.array([x[k] - cl / self.scale, x[k + 1] - cm / self.scale])
         if self.target.kind is TrimKind.WIND_TUNNEL:
             t = self.target
-            w = self.weight
-            res = np.array([(c[2] - w) / w, (c[3] - t.roll_moment) / w,
-                            (c[4] - t.pitch_moment) / w])
+            w, scale = self.weight, self.scale
+            res = np.array([(c[2] - w) / scale, (c[3] - t.roll_moment) / scale,
+                            (c[4] - t.pitch_moment) / scale])
             if self.moments:
                 res = np.concatenate([res, extra])
             return _Evaluation(res, resp, hub, flight, None)
@@ -573,8 +579,12 @@ def trim(
     if not (math.isfinite(mu) and 0.0 <= mu <= MAX_ADVANCE_RATIO):
         raise InputError("advance_ratio", advance_ratio,
                          f"0 <= mu <= {MAX_ADVANCE_RATIO} (quasi-steady trim)")
-    if not (math.isfinite(target.ct_sigma) and 0.0 < target.ct_sigma < 0.3):
-        raise InputError("ct_sigma", target.ct_sigma, "0 < C_T / sigma < 0.3")
+    if not (math.isfinite(target.ct_sigma) and 0.0 <= target.ct_sigma < 0.3):
+        raise InputError("ct_sigma", target.ct_sigma, "0 <= C_T / sigma < 0.3")
+    if target.kind is TrimKind.PROPULSIVE and not target.ct_sigma > 0.0:
+        raise InputError("ct_sigma", target.ct_sigma,
+                         "C_T / sigma > 0 in a propulsive trim (the thrust carries the "
+                         "weight); zero thrust is a wind-tunnel trim")
     if target.kind is TrimKind.PROPULSIVE and mu < 0.01:
         raise InputError("advance_ratio", mu,
                          "propulsive trim needs forward speed (mu >= 0.01); hover is a "
