@@ -244,12 +244,15 @@ class StructuralDamping:
 
 @dataclass(frozen=True)
 class RootHinge:
-    """An articulated blade root: flap and/or lag hinges at the blade root (r = e).
+    """The blade root's releases: flap and/or lag hinges, and a pitch bearing, at r = e.
 
-    The hinge releases the bending slope (w_b' for flap, v_b' for lag) of the root node;
-    displacements, extension and pitch stay fixed there (a rigid pitch link). The hinge
-    offset is the blade's ``hub_length``. Linear rotational springs and a linear lag
-    damper act about the hinges.
+    A hinge releases the bending slope (w_b' for flap, v_b' for lag) of the root node; the
+    pitch bearing releases its elastic twist phi, held by the control system's torsional
+    stiffness (pitch link and swashplate as one spring to ground): the pitch at the root
+    is the control pitch plus phi(root), the spring's deflection under the blade's pitching
+    moment. Without it the pitch link is rigid (phi(root) = 0). Displacements and extension
+    stay fixed at the root. The hinge offset is the blade's ``hub_length``. Linear
+    rotational springs and a linear lag damper act about the hinges.
 
     Parameters
     ----------
@@ -259,6 +262,9 @@ class RootHinge:
         Rotational stiffness about each hinge (N m/rad).
     lag_damper : float
         Viscous lag damper about the lag hinge (N m s/rad).
+    pitch_stiffness : float or None
+        Torsional stiffness of the control system at the pitch bearing (N m/rad), > 0; None
+        for a rigid pitch link.
     """
 
     flap: bool = True
@@ -266,18 +272,25 @@ class RootHinge:
     flap_spring: float = 0.0
     lag_spring: float = 0.0
     lag_damper: float = 0.0
+    pitch_stiffness: float | None = None
 
     def __post_init__(self) -> None:
         for name in ("flap_spring", "lag_spring", "lag_damper"):
             value = getattr(self, name)
             if not (np.isfinite(value) and value >= 0.0):
                 raise InputError(f"root.{name}", value, "a finite value >= 0")
+        if self.pitch_stiffness is not None and not (
+                np.isfinite(self.pitch_stiffness) and self.pitch_stiffness > 0.0):
+            raise InputError("root.pitch_bearing.stiffness", self.pitch_stiffness,
+                             "a finite torsional stiffness > 0 (N m/rad); leave the bearing "
+                             "out for a rigid pitch link")
         if not self.flap and self.flap_spring > 0.0:
             raise InputError("root.flap_spring", self.flap_spring, "a flap hinge (flap: true)")
         if not self.lag and (self.lag_spring > 0.0 or self.lag_damper > 0.0):
             raise InputError("root.lag", self.lag, "true where a lag spring or damper is given")
-        if not (self.flap or self.lag):
-            raise InputError("root", "no hinge", "a flap or a lag hinge (or a clamped root)")
+        if not (self.flap or self.lag or self.pitch_stiffness is not None):
+            raise InputError("root", "no release",
+                             "a flap or a lag hinge or a pitch bearing (or a clamped root)")
 
     @property
     def released(self) -> dict[str, tuple[float, float]]:
@@ -287,6 +300,8 @@ class RootHinge:
             out["wb_x"] = (self.flap_spring, 0.0)
         if self.lag:
             out["vb_x"] = (self.lag_spring, self.lag_damper)
+        if self.pitch_stiffness is not None:
+            out["phi"] = (self.pitch_stiffness, 0.0)
         return out
 
 

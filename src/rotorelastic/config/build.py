@@ -413,9 +413,18 @@ def build_blade(
     root = None
     if spec is not None and spec.root is not None:
         rs = spec.root
+        bearing = rs.pitch_bearing
+        if bearing is not None and bearing.radius is not None and not math.isclose(
+                bearing.radius, hub_length, rel_tol=0.0, abs_tol=1e-9 * radius):
+            raise InputError(
+                "blade.root.pitch_bearing.radius", bearing.radius,
+                f"the blade root, r = rotor.hub_length = {hub_length:.6g} m (a bearing "
+                "outboard of the root, with the blade inboard of it clamped in torsion, is "
+                "not modelled)")
         try:
             root = RootHinge(rs.flap_hinge, rs.lag_hinge, rs.flap_spring, rs.lag_spring,
-                             rs.lag_damper)
+                             rs.lag_damper,
+                             None if bearing is None else bearing.stiffness)
         except InputError as exc:
             raise exc.located("blade") from None
     try:

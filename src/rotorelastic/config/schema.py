@@ -210,14 +210,26 @@ RotationalStiffness = Annotated[float, _quantity("rotational_stiffness")]
 RotationalDamping = Annotated[float, _quantity("rotational_damping")]
 
 
+class PitchBearingSpec(Strict):
+    """The control system's torsional stiffness (pitch link, swashplate) at the pitch
+    bearing, a spring to ground on the blade's twist there."""
+
+    stiffness: RotationalStiffness = Field(gt=0.0, description="Torsional stiffness")
+    radius: Length | None = Field(
+        None, description="Where the bearing is: the blade root (rotor.hub_length, the "
+        "default); a bearing outboard of the root is refused")
+
+
 class RootSpec(Strict):
-    """An articulated root: hinges at the blade root (r = rotor.hub_length)."""
+    """The blade root (r = rotor.hub_length): hinges (articulated) and a pitch bearing."""
 
     flap_hinge: bool = Field(True, description="A flap hinge")
     lag_hinge: bool = Field(True, description="A lag hinge")
     flap_spring: RotationalStiffness = Field(0.0, description="Flap hinge spring")
     lag_spring: RotationalStiffness = Field(0.0, description="Lag hinge spring")
     lag_damper: RotationalDamping = Field(0.0, description="Linear lag damper")
+    pitch_bearing: PitchBearingSpec | None = Field(
+        None, description="Control-system stiffness; a rigid pitch link if absent")
 
 
 class BladeFileSpec(Strict):
