@@ -32,6 +32,7 @@ def trim_document(ds) -> dict[str, Any]:
         "ct_sigma": float(ds.attrs["ct_sigma_target"]),
         "converged": bool(ds.attrs["converged"]),
         "iterations": int(ds.attrs["iterations"]),
+        "basis": str(ds.attrs["basis"]),
         "controls": {"collective": scalar("collective"), "cyclic_cosine": scalar("cyclic_cosine"),
                      "cyclic_sine": scalar("cyclic_sine"),
                      "tail_rotor": scalar("tail_rotor_collective"), "units": "deg"},
@@ -64,7 +65,9 @@ def trim_command(
         "--wind-tunnel", help="Moment trim of the isolated rotor at --shaft-tilt")] = False,
     shaft_tilt: Annotated[float, typer.Option(
         help="Shaft tilt for --wind-tunnel, deg forward")] = 0.0,
-    modes: Annotated[int, typer.Option(help="Rotating modes in the response")] = 6,
+    modes: Annotated[int | None, typer.Option(
+        help="The lowest N rotating modes as the basis (default: the package's basis, "
+        "3 flap, 2 lag, 2 torsion and one more, as every analysis)")] = None,
     time_elements: Annotated[int, typer.Option(help="Time elements per revolution")] = 6,
     time_order: Annotated[int, typer.Option(help="Polynomial order of time elements")] = 4,
     inflow: Annotated[InflowChoice | None, typer.Option(
@@ -84,7 +87,7 @@ def trim_command(
     from rotorelastic.trim.finite_state import trim_with_inflow
     output_path("--plot", plot, PLOT_SUFFIXES)
     output_path("--save", save, (".nc",))
-    if modes < 1:
+    if modes is not None and modes < 1:
         raise InputError("--modes", modes, "must be positive")
     cfg = load_case(case)
     if cfg.rotor is None:
@@ -116,7 +119,7 @@ def trim_command(
         return
     c, s = doc["controls"], doc["shaft_tilt"]
     typer.echo(f"{doc['trim']} trim at mu = {mu:g}, C_T/sigma = {target_ct:g}: converged in "
-               f"{doc['iterations']} iterations")
+               f"{doc['iterations']} iterations ({doc['basis']})")
     typer.echo(f"  theta_0 {c['collective']:.3f} deg, theta_1c {c['cyclic_cosine']:.3f} deg, "
                f"theta_1s {c['cyclic_sine']:.3f} deg, tail rotor {c['tail_rotor']:.3f} deg")
     typer.echo(f"  shaft tilt {s['longitudinal']:.3f} deg forward, {s['lateral']:.3f} deg "

@@ -42,6 +42,7 @@ from rotorelastic.constants import SEA_LEVEL_SPEED_OF_SOUND
 from rotorelastic.errors import InputError
 from rotorelastic.frames import GENERALIZED_STRAINS
 from rotorelastic.inflow import PerturbationInflow, SteadyInflow
+from rotorelastic.modes.basis import DEFAULT_BASIS, MODAL_AXIAL_BASIS
 from rotorelastic.rotor import AxialTreatment, RotorModel, build_rotor
 from rotorelastic.rotor.model import TipLoss
 from rotorelastic.section import (
@@ -536,13 +537,19 @@ def build_rotor_model(
     case: Case,
     shear: ShearModel | None = None,
     *,
-    n_modes: int = 6,
+    n_modes: int | None = None,
     mode_selection: tuple[int, ...] | None = None,
     aero: SectionLoadModel | None = None,
     reference_pitch: float = math.radians(8.0),
     n_elements: int = 6,
 ) -> RotorModel:
     """The case's rotor: blade, modal basis, aerodynamics (the seam of the solvers).
+
+    The basis is the package's default (``modes.basis.DEFAULT_BASIS``: 3 flap, 2 lag,
+    2 torsion modes and the lowest remaining one; with ``rotor.axial: modal`` the
+    extension mode instead of that one) unless ``n_modes`` (the lowest non-axial modes)
+    or ``mode_selection`` (indices) asks for another: every route to a trim or a
+    stability point takes this rotor, so that a case has one answer.
 
     The tip Mach number is the rotor's tip speed over the sea-level speed of sound
     (``rotorelastic.constants``); the modes are taken about the steady state at
@@ -555,6 +562,10 @@ def build_rotor_model(
         raise InputError("rotor", "(missing)", "the case needs a rotor (or preset: model_rotor)")
     blade = build_blade(case, shear, n_elements)
     spanwise = blade_aero(case)
+    axial = AxialTreatment(rotor.axial)
+    counts = None
+    if n_modes is None and mode_selection is None:
+        counts = MODAL_AXIAL_BASIS if axial is AxialTreatment.MODAL else DEFAULT_BASIS
     return build_rotor(
         blade,
         blades=rotor.blades,
@@ -562,14 +573,15 @@ def build_rotor_model(
         lock_number=rotor.lock_number,
         aero=aero,
         tip_mach=rotor.rotor_speed * rotor.radius / SEA_LEVEL_SPEED_OF_SOUND,
-        n_modes=n_modes,
+        n_modes=6 if n_modes is None else n_modes,
         reference_pitch=reference_pitch,
         mode_selection=mode_selection,
+        mode_counts=counts,
         chord_at=spanwise.chord_at,  # type: ignore[arg-type]
         elastic_axis_at=spanwise.elastic_axis_at,  # type: ignore[arg-type]
         aero_start=spanwise.root_cutout,
         airfoils=spanwise.airfoils,
-        axial_treatment=AxialTreatment(rotor.axial),
+        axial_treatment=axial,
         tip_loss=TipLoss(rotor.tip_loss),
     )
 

@@ -25,7 +25,7 @@ _ORDER = (
     "Case", "RotorSpec", "BoxSectionSpec", "WallsSpec", "PointMassSpec", "CentreSpec",
     "EngineeringSectionSpec", "MatrixSectionSpec", "MaterialSpec", "BladeSpec",
     "StationSpec", "AnalyticAirfoilSpec", "ConcentratedMassSpec", "DampingSpec", "RootSpec",
-    "BladeFileSpec", "VehicleSpec", "FlightSpec", "SweepSpec",
+    "PitchBearingSpec", "BladeFileSpec", "VehicleSpec", "FlightSpec", "SweepSpec",
 )
 
 

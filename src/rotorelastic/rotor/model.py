@@ -68,6 +68,7 @@ from rotorelastic.frames import rotating_to_hub, undeformed_to_rotating
 from rotorelastic.inflow.drees import InducedInflow
 from rotorelastic.inflow.tiploss import prandtl_tip_loss
 from rotorelastic.modes import ModeKind, Modes, rotating_modes, steady_state
+from rotorelastic.modes.basis import ModeCounts, describe, select_modes
 from rotorelastic.rotor import _aero_kernel, _compiled_residual
 
 _F = {name: i for i, name in enumerate(FIELDS)}
@@ -286,6 +287,11 @@ class RotorModel:
         return dataclasses.replace(self, beam=beam, axial_lu=_axial_factor(system, self.axial))
 
     @property
+    def basis_description(self) -> str:
+        """The modal basis named by its modes ("8 rotating modes: 3 flap, 3 lag, 2 torsion")."""
+        return describe(self.modes.kinds[i] for i in basis_mode_indices(self))
+
+    @property
     def builtin_pitch_075(self) -> float:
         """Built-in pitch (root pitch + pretwist) at 0.75 R (rad)."""
         return float(self.beam.blade.pitch_at(0.75 * self.beam.blade.radius))
@@ -346,6 +352,7 @@ def build_rotor(
     n_modes: int = 6,
     reference_pitch: float = 0.0,
     mode_selection: tuple[int, ...] | None = None,
+    mode_counts: ModeCounts | None = None,
     chord_at: Callable[[NDArray], NDArray] | None = None,
     elastic_axis_at: Callable[[NDArray], NDArray] | None = None,
     aero_start: float | None = None,
@@ -381,6 +388,10 @@ def build_rotor(
     mode_selection : tuple of int, optional
         Indices (into the rotating modes ordered by frequency) to use instead; with
         ``AxialTreatment.MODAL`` it must hold an axial mode.
+    mode_counts : ModeCounts, optional
+        Numbers of modes of each kind instead (``modes.basis.select_modes``, a kind the
+        blade lacks filled with the lowest remaining modes; e.g. the package's default,
+        ``modes.basis.DEFAULT_BASIS``); ``n_modes`` is then ignored in favour of its total.
     chord_at : callable, optional
         Chord (m) as a function of the radial station r (m), vectorized; ``chord`` is
         then the reference chord of the Lock number (gamma = rho a c_ref R^4 / I_b) and
@@ -417,6 +428,11 @@ def build_rotor(
             raise InputError(f"rotor.{name}", value, "must be positive")
     aero = aero if aero is not None else QuasiSteady()
     modal_axial = AxialTreatment(axial_treatment) is AxialTreatment.MODAL
+    if mode_counts is not None:
+        if mode_selection is not None:
+            raise InputError("mode_counts", mode_counts,
+                             "either mode counts or a mode selection, not both")
+        n_modes = mode_counts.total
     model = discretize(blade)
     builtin = float(blade.pitch_at(0.75 * blade.radius))
     extra = reference_pitch - builtin
@@ -432,18 +448,21 @@ def build_rotor(
             model, damping_matrix=_with_modal_damping(model, modes, damping, rows)
         )
         steady = dataclasses.replace(steady, model=model)
-    if mode_selection is None:
+    if mode_counts is not None:
+        chosen = list(select_modes(modes.kinds, mode_counts, fill=True))
+    elif mode_selection is None:
         chosen = [i for i, k in enumerate(modes.kinds) if k.value != "axial"][:n_modes]
     else:
         chosen = list(mode_selection)
-    if len(chosen) < n_modes and mode_selection is None:
+    if len(chosen) < n_modes and mode_selection is None and mode_counts is None:
         raise InputError("n_modes", n_modes, f"only {len(chosen)} non-axial modes available")
     if modal_axial:
         extension = [i for i, k in enumerate(modes.kinds) if k is ModeKind.AXIAL]
-        if mode_selection is None:
+        if mode_selection is None and mode_counts is None:
             chosen = sorted([*chosen, extension[0]])
         elif not set(chosen) & set(extension):
-            raise InputError("mode_selection", tuple(chosen),
+            raise InputError("mode_counts" if mode_counts is not None else "mode_selection",
+                             tuple(chosen),
                              "with the axial DOF modal, an axial (extension) mode among them")
     basis = modes.shapes[:, chosen].copy()
     if not modal_axial:

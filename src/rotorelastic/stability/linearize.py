@@ -53,6 +53,7 @@ from numpy.typing import NDArray
 
 from rotorelastic.errors import InputError
 from rotorelastic.modes import ModeKind
+from rotorelastic.modes.basis import ModeCounts, select_modes  # re-exported
 from rotorelastic.modes.vibration import KINDS
 from rotorelastic.response.timefe import PeriodicSolution
 from rotorelastic.rotor import (
@@ -77,58 +78,6 @@ class Linearization(enum.Enum):
 
     TANGENT = "tangent"
     SEAM = "seam"
-
-
-@dataclass(frozen=True)
-class ModeCounts:
-    """Numbers of rotating modes of each kind in the stability basis.
-
-    The seed paper uses 3 flap, 2 lag, 2 torsion and 1 extension mode. With the axial
-    DOF condensed quasi-statically (``rotor.model``, the default) no axial mode enters
-    the basis; ``extra`` takes the lowest remaining non-axial modes instead (for the model
-    rotor the third lag mode, 10.9 /rev), keeping eight modal coordinates. With the axial
-    DOF modal, ``axial`` takes the lowest axial (extension) modes: ``ModeCounts(extra=0,
-    axial=1)`` is the seed's set.
-    """
-
-    flap: int = 3
-    lag: int = 2
-    torsion: int = 2
-    extra: int = 1
-    axial: int = 0
-
-    @property
-    def total(self) -> int:
-        return self.flap + self.lag + self.torsion + self.extra + self.axial
-
-
-def select_modes(kinds: tuple[ModeKind, ...], counts: ModeCounts = ModeCounts()) -> tuple[int, ...]:
-    """Indices of the modes (ordered by frequency) for a stability basis.
-
-    Parameters
-    ----------
-    kinds : tuple of ModeKind
-        Labels of the rotating modes, ascending in frequency (``Modes.kinds``).
-    counts : ModeCounts
-
-    Returns
-    -------
-    tuple of int, ascending
-    """
-    want = {ModeKind.FLAP: counts.flap, ModeKind.LAG: counts.lag, ModeKind.TORSION: counts.torsion,
-            ModeKind.AXIAL: counts.axial}
-    chosen: list[int] = []
-    for kind, n in want.items():
-        idx = [i for i, k in enumerate(kinds) if k is kind][:n]
-        if len(idx) < n:
-            raise InputError(f"modes.{kind.value}", n,
-                             f"only {len(idx)} {kind.value} modes computed")
-        chosen += idx
-    rest = [i for i, k in enumerate(kinds) if k is not ModeKind.AXIAL and i not in chosen]
-    if len(rest) < counts.extra:
-        raise InputError("modes.extra", counts.extra, f"only {len(rest)} further modes")
-    chosen += rest[: counts.extra]
-    return tuple(sorted(chosen))
 
 
 @dataclass(frozen=True, eq=False)

@@ -29,11 +29,9 @@ from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
 from rotorelastic.inflow import PerturbationInflow, SteadyInflow
 from rotorelastic.modes import rotating_modes
-from rotorelastic.rotor import AxialTreatment
 from rotorelastic.section import ShearModel
 from rotorelastic.stability.analysis import StabilityMethod
 from rotorelastic.stability.equilibrium import analyse
-from rotorelastic.stability.linearize import ModeCounts, select_modes
 from rotorelastic.stability.multiblade import dynamic_inflow_stability
 from rotorelastic.stability.trimmed import (
     HOVER_ADVANCE_RATIO,
@@ -137,20 +135,15 @@ def modes_point(params: Mapping[str, Any]) -> dict[str, float]:
 
 
 def stability_rotor(case, shear: ShearModel | None = None):
-    """The case's rotor with the stability basis of eight modes, quasi-steady aerodynamics,
-    tip Mach number from the rotor speed at sea level.
-
-    The basis is 3 flap, 2 lag and 2 torsion modes and one more: with the axial DOF
-    condensed (``rotor.axial: condensed``, the default) the lowest remaining non-axial mode
-    (the third lag mode of the model rotor); with ``rotor.axial: modal`` the lowest axial
-    (extension) mode instead, the seed's set, since the modes' own axial components carry
-    only the linearized foreshortening and the extension mode is the basis' one freedom
-    to relax the tension.
-    """
-    modal = case.rotor is not None and AxialTreatment(case.rotor.axial) is AxialTreatment.MODAL
-    counts = ModeCounts(extra=0, axial=1) if modal else ModeCounts()
-    kinds = build_rotor_model(case, shear, n_modes=8).modes.kinds
-    return build_rotor_model(case, shear, n_modes=8, mode_selection=select_modes(kinds, counts))
+    """The case's rotor as every analysis takes it: ``config.build_rotor_model`` with the
+    default basis (3 flap, 2 lag and 2 torsion modes and one more: with the axial DOF
+    condensed, the default, the lowest remaining non-axial mode, the third lag mode of
+    the model rotor; with ``rotor.axial: modal`` the lowest axial (extension) mode
+    instead, the seed's set, since the modes' own axial components carry only the
+    linearized foreshortening and the extension mode is the basis' one freedom to relax
+    the tension), quasi-steady aerodynamics, tip Mach number from the rotor speed at sea
+    level."""
+    return build_rotor_model(case, shear)
 
 
 def _key(label: str) -> str:

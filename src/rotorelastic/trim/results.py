@@ -129,6 +129,7 @@ def trim_dataset(solution: TrimSolution, azimuths: int = 72) -> xr.Dataset:
         "time_elements": s.response.solution.mesh.elements,
         "time_order": s.response.solution.mesh.order,
         "n_modes": rotor.n_modes,
+        "basis": rotor.basis_description,
         "Conventions": "CF-1.10",
         "frames": "rotorelastic.frames: X_H aft, Y_H starboard, Z_H up; psi = 0 aft",
     }
