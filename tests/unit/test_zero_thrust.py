@@ -72,3 +72,13 @@ def test_cli_refuses_zero_thrust_in_propulsive_forward_flight(capsys):
     assert main(["stability", CASE, "--mu", "0:0.2:0.1", "--ct-sigma", "0"]) == 2
     err = capsys.readouterr().err
     assert "--ct-sigma" in err and "wind-tunnel" in err
+
+
+def test_a_small_negative_damping_is_marked_as_within_structural_damping(capsys):
+    """The model rotor at zero thrust in hover, without structural damping: lag 1 at
+    -1.1e-5 /rev (zeta = -0.0015 %), marked as smaller than typical structural damping,
+    with a note that the case has none."""
+    assert main(["stability", CASE, "--mu", "0", "--ct-sigma", "0"]) == 0
+    out = " ".join(capsys.readouterr().out.split())
+    assert "UNSTABLE" in out and "lag 1 (zeta = -0.0015" in out
+    assert "within structural damping" in out and "no structural damping" in out

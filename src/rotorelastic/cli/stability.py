@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
@@ -55,6 +56,30 @@ def _zero_thrust_in_hover_only(cts: np.ndarray, mus: np.ndarray, trim_kind: str,
                          f"C_T/sigma > 0 where mu >= {HOVER_ADVANCE_RATIO} (a propulsive "
                          "trim's thrust carries the weight); zero thrust in hover, or with "
                          "--trim wind-tunnel")
+
+
+TYPICAL_STRUCTURAL_DAMPING = 0.01
+"""Damping ratio (of critical) below which a negative aeroelastic damping is marked as one
+that typical blade structural damping (1 to 2 %) would remove."""
+
+
+def _unstable(row: dict) -> list[str]:
+    """The unstable modes of a row, each with its damping ratio and, where that is smaller
+    than typical structural damping, a mark saying so."""
+    modes = {m["label"]: m for m in row["modes"]}
+    out = []
+    for label in row["unstable_modes"]:
+        m = modes[label]
+        omega = math.hypot(m["damping_per_rev"], m["frequency_per_rev"])
+        zeta = m["damping_per_rev"] / omega if omega > 0 else -1.0
+        mark = (" within structural damping" if -zeta < TYPICAL_STRUCTURAL_DAMPING else "")
+        out.append(f"{label} (zeta = {100 * zeta:.3g} %{mark})")
+    return out
+
+
+def _has_structural_damping(cfg: Any) -> bool:
+    blade = getattr(cfg, "blade", None)
+    return blade is not None and (blade.damping is not None or blade.file is not None)
 
 
 def _enum(name: str, value: str, kind: type, allowed: str):
@@ -187,4 +212,9 @@ def stability(
     for r in rows:
         if r["unstable_modes"]:
             console.print(f"UNSTABLE at C_T/sigma = {r['ct_sigma']:.3f}, mu = {r['mu']:.3f}: "
-                          + ", ".join(r["unstable_modes"]))
+                          + ", ".join(_unstable(r)))
+    if any(r["unstable_modes"] for r in rows) and not _has_structural_damping(cfg):
+        console.print(f"Note: this case has no structural damping (blade.damping); measured "
+                      f"rotors have about {100 * TYPICAL_STRUCTURAL_DAMPING:g} to 2 % of "
+                      "critical, and a mode marked 'within structural damping' has a smaller "
+                      "negative damping ratio than that.")
