@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,6 +18,7 @@ from rotorelastic.aero import (
     parse_c81,
     thin_airfoil,
 )
+from rotorelastic.aero.atmosphere import Air, standard_atmosphere
 from rotorelastic.beam import Blade
 from rotorelastic.beam.spanwise import (
     ConcentratedMass,
@@ -38,7 +40,7 @@ from rotorelastic.config.schema import (
     StationSpec,
     WallsSpec,
 )
-from rotorelastic.constants import SEA_LEVEL_SPEED_OF_SOUND
+from rotorelastic.constants import SEA_LEVEL_DENSITY, SEA_LEVEL_SPEED_OF_SOUND
 from rotorelastic.errors import InputError
 from rotorelastic.frames import GENERALIZED_STRAINS
 from rotorelastic.inflow import PerturbationInflow, SteadyInflow
@@ -563,6 +565,11 @@ def build_rotor_model(
     blade = build_blade(case, shear, n_elements)
     spanwise = blade_aero(case)
     axial = AxialTreatment(rotor.axial)
+    air = flight_air(case)
+    density = None if air is None else air.density
+    if rotor.lock_number is None and density is None:
+        density = SEA_LEVEL_DENSITY  # the Lock number of the blade in sea-level air
+    speed_of_sound = SEA_LEVEL_SPEED_OF_SOUND if air is None else air.speed_of_sound
     counts = None
     if n_modes is None and mode_selection is None:
         counts = MODAL_AXIAL_BASIS if axial is AxialTreatment.MODAL else DEFAULT_BASIS
@@ -572,7 +579,8 @@ def build_rotor_model(
         chord=rotor.chord,
         lock_number=rotor.lock_number,
         aero=aero,
-        tip_mach=rotor.rotor_speed * rotor.radius / SEA_LEVEL_SPEED_OF_SOUND,
+        tip_mach=rotor.rotor_speed * rotor.radius / speed_of_sound,
+        density=density,
         n_modes=6 if n_modes is None else n_modes,
         reference_pitch=reference_pitch,
         mode_selection=mode_selection,
@@ -584,6 +592,18 @@ def build_rotor_model(
         axial_treatment=axial,
         tip_loss=TipLoss(rotor.tip_loss),
     )
+
+
+def flight_air(case: Case) -> Air | None:
+    """The air of the case's flight (``flight.density``, ``flight.altitude``,
+    ``flight.temperature``, the ISA filling what is not given), or None where the case
+    gives none of them (then sea-level air: the Lock number as given, the speed of sound
+    ``constants.SEA_LEVEL_SPEED_OF_SOUND``)."""
+    f = case.flight
+    if f is None or (f.density is None and f.altitude is None and f.temperature is None):
+        return None
+    air = standard_atmosphere(0.0 if f.altitude is None else f.altitude, f.temperature)
+    return air if f.density is None else dataclasses.replace(air, density=f.density)
 
 
 def steady_inflow(case: Case) -> SteadyInflow:

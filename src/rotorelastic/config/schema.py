@@ -49,6 +49,7 @@ MassMomentPerLength = Annotated[float, _quantity("mass_moment_per_length")]
 Mass = Annotated[float, _quantity("mass")]
 MomentOfInertia = Annotated[float, _quantity("moment_of_inertia")]
 Time = Annotated[float, _quantity("time")]
+Temperature = Annotated[float, _quantity("temperature")]
 
 
 class Strict(BaseModel):
@@ -274,7 +275,11 @@ class RotorSpec(Strict):
     radius: Length = Field(gt=0.0, le=100.0)
     chord: Length = Field(gt=0.0)
     rotor_speed: AngularVelocity = Field(gt=0.0)
-    lock_number: float = Field(gt=0, le=50.0)
+    lock_number: float | None = Field(
+        None, gt=0, le=50.0, description="rho a c R^4 / I_b; derived from the air of the "
+        "flight (flight.density, flight.altitude, flight.temperature; sea level without "
+        "them) and the blade's own flap inertia unless given; a value given beside an "
+        "atmosphere must agree with it within 1 %")
     solidity: float | None = Field(
         None, gt=0, lt=1, description="N c / (pi R), derived from blades, chord and radius; "
         "a value given must agree with it within 1 %")
@@ -345,6 +350,16 @@ class VehicleSpec(Strict):
 
 
 class FlightSpec(Strict):
+    density: Density | None = Field(
+        None, gt=0.0, le=2.0, description="Air density; the ISA density of the altitude "
+        "and temperature otherwise")
+    altitude: Length | None = Field(
+        None, ge=-500.0, le=20000.0, description="Altitude above mean sea level (ISA, "
+        "geometric); 0 by default")
+    temperature: Temperature | None = Field(
+        None, ge=150.0, le=350.0, description="Outside air temperature; the ISA "
+        "temperature of the altitude otherwise. Sets the speed of sound (tip Mach number) "
+        "and, with the altitude's pressure, the density")
     ct_sigma: float = Field(
         ge=0, lt=0.3, description="Thrust (weight) coefficient over solidity; 0 (flat pitch) "
         "in hover only, where the rotor is trimmed as in a wind tunnel")

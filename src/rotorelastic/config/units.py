@@ -35,6 +35,7 @@ DIMENSIONS: Final[dict[str, tuple[str, str]]] = {
     "time": ("s", "s"),
     "rotational_stiffness": ("N*m/rad", "N*m/rad"),
     "rotational_damping": ("N*m*s/rad", "N*m*s/rad"),
+    "temperature": ("K", "K"),
 }
 
 _EXAMPLES: Final[dict[str, str]] = {
@@ -56,6 +57,7 @@ _EXAMPLES: Final[dict[str, str]] = {
     "time": '"0.002 s"',
     "rotational_stiffness": '"2e4 N*m/rad" or "300 ft*lbf/deg"',
     "rotational_damping": '"5000 N*m*s/rad"',
+    "temperature": '"288.15 K" or "15 degC"',
 }
 
 

@@ -345,7 +345,7 @@ def build_rotor(
     *,
     blades: int,
     chord: float,
-    lock_number: float,
+    lock_number: float | None,
     aero: SectionLoadModel | None = None,
     tip_mach: float = 0.65,
     elastic_axis: float = 0.25,
@@ -353,6 +353,7 @@ def build_rotor(
     reference_pitch: float = 0.0,
     mode_selection: tuple[int, ...] | None = None,
     mode_counts: ModeCounts | None = None,
+    density: float | None = None,
     chord_at: Callable[[NDArray], NDArray] | None = None,
     elastic_axis_at: Callable[[NDArray], NDArray] | None = None,
     aero_start: float | None = None,
@@ -370,9 +371,10 @@ def build_rotor(
         Number of blades N.
     chord : float
         Blade chord (m).
-    lock_number : float
+    lock_number : float or None
         gamma = rho a c R^4 / I_b with a the airfoil's incompressible lift slope and
         I_b the blade's flap inertia about the rotation axis; it sets the air density.
+        None: derived from ``density``.
     aero : object
         Section load model; ``QuasiSteady()`` (NACA 0012) by default.
     tip_mach : float
@@ -388,6 +390,9 @@ def build_rotor(
     mode_selection : tuple of int, optional
         Indices (into the rotating modes ordered by frequency) to use instead; with
         ``AxialTreatment.MODAL`` it must hold an axial mode.
+    density : float, optional
+        Air density (kg/m^3): the Lock number is derived from it and the blade's own flap
+        inertia where ``lock_number`` is None, and checked against it (1 %) otherwise.
     mode_counts : ModeCounts, optional
         Numbers of modes of each kind instead (``modes.basis.select_modes``, a kind the
         blade lacks filled with the lowest remaining modes; e.g. the package's default,
@@ -423,8 +428,11 @@ def build_rotor(
     """
     if blades < 1:
         raise InputError("rotor.blades", blades, "at least 1")
-    for name, value in (("chord", chord), ("lock_number", lock_number), ("tip_mach", tip_mach)):
-        if not value > 0:
+    if lock_number is None and density is None:
+        raise InputError("lock_number", None, "a Lock number, or the air density to derive it")
+    for name, value in (("chord", chord), ("lock_number", lock_number), ("density", density),
+                        ("tip_mach", tip_mach)):
+        if value is not None and not value > 0:
             raise InputError(f"rotor.{name}", value, "must be positive")
     aero = aero if aero is not None else QuasiSteady()
     modal_axial = AxialTreatment(axial_treatment) is AxialTreatment.MODAL
@@ -485,6 +493,18 @@ def build_rotor(
         aero = dataclasses.replace(aero, airfoil=airfoils.at(r_pts, 0.75 * blade.radius))
     lift_slope = _lift_slope(aero)
     c_nd = chord / scales.length
+    if density is not None:
+        derived = density * lift_slope * chord * blade.radius**4 / i_b
+        if lock_number is None:
+            lock_number = derived
+        elif abs(lock_number / derived - 1.0) > LOCK_NUMBER_TOLERANCE:
+            raise InputError(
+                "rotor.lock_number", lock_number,
+                f"the Lock number of the air, rho a c R^4 / I_b = {derived:.4g} (rho = "
+                f"{density:.4g} kg/m^3, a = {lift_slope:.4g} /rad, I_b = {i_b:.4g} kg m^2 of "
+                "the blade), within 1 %: leave it out to derive it, or leave out the "
+                "flight's air")
+    assert lock_number is not None
     air_density = lock_number * flap_inertia / (lift_slope * c_nd)
     if chord_at is not None:
         section_chord = np.asarray(chord_at(r_pts), float).reshape(shape) / scales.length
@@ -525,6 +545,10 @@ def build_rotor(
         axial_treatment=AxialTreatment(axial_treatment),
         tip_loss=TipLoss(tip_loss),
     )
+
+
+LOCK_NUMBER_TOLERANCE = 0.01
+"""A Lock number given beside an air density must agree with the one derived from it."""
 
 
 def _axial_factor(system, axial: NDArray) -> tuple:
