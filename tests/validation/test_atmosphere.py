@@ -82,6 +82,6 @@ def test_a_lock_number_that_contradicts_the_air_is_refused():
                            "flight": {"ct_sigma": 0.08, "altitude": "3000 m"}})
     with pytest.raises(InputError, match=r"rotor\.lock_number.*4\.75"):
         build_rotor_model(case)
-    with pytest.raises(InputError, match="flight.altitude"):
+    with pytest.raises(InputError, match=r"flight\.altitude"):
         load_case_data({"preset": "model_rotor", "flight": {"ct_sigma": 0.08,
                                                             "altitude": "30 km"}})
