@@ -101,3 +101,16 @@ def test_verbose_diagnostics_go_to_stderr_and_quiet_silences_them(capsys):
     assert captured.err == "" and json.loads(captured.out) == doc
     assert main(["--quiet", "--verbose", *args]) == 2
     assert "--quiet" in capsys.readouterr().err
+
+
+def test_an_interrupt_exits_130_with_a_message(monkeypatch, capsys):
+    """Ctrl-C during a command: exit status 130 and 'interrupted' (docs/cli.md), not 0 (the
+    app turns the interrupt into 130 itself and returns it instead of raising)."""
+    import rotorelastic.config
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(rotorelastic.config, "load_case", interrupted)
+    assert main(["section", "examples/baseline.yaml"]) == 130
+    assert "interrupted" in capsys.readouterr().err

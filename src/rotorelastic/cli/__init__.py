@@ -84,7 +84,13 @@ def main(argv: list[str] | None = None) -> int:
         from rotorelastic.threads import blas_threads
 
         with blas_threads(1):
-            app(args=argv, standalone_mode=False)
+            # without standalone mode the app returns what it did not raise: an interrupt
+            # (Ctrl-C) it has already turned into the exit status 130
+            status = app(args=argv, standalone_mode=False)
+        if isinstance(status, int) and status:
+            if status == 130:
+                print("interrupted", file=sys.stderr)
+            return status
     except InputError as exc:
         case = SOURCE["case"]
         where = "" if case is None or exc.field.startswith("-") or case in str(exc) else (
