@@ -64,6 +64,31 @@ def _count_nodes(node: yaml.Node, limit: int) -> int:
     return count
 
 
+def _check_unique_keys(node: yaml.Node, source: str) -> None:
+    """Refuse a mapping that gives a key twice (YAML keeps the last one silently)."""
+    seen_nodes: set[int] = set()
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if id(n) in seen_nodes:
+            continue
+        seen_nodes.add(id(n))
+        if isinstance(n, yaml.SequenceNode):
+            stack.extend(n.value)
+        elif isinstance(n, yaml.MappingNode):
+            lines: dict[str, int] = {}
+            for key, value in n.value:
+                if isinstance(key, yaml.ScalarNode) and key.tag != "tag:yaml.org,2002:merge":
+                    line = key.start_mark.line + 1
+                    if key.value in lines:
+                        raise InputError(
+                            source, f"key {key.value[:60]!r} given twice (lines "
+                            f"{lines[key.value]} and {line})",
+                            "each key once in a mapping (YAML would keep the last silently)")
+                    lines[key.value] = line
+                stack.extend((key, value))
+
+
 def _read_yaml_text(text: str, source: str) -> Any:
     try:
         node = yaml.compose(text, Loader=yaml.SafeLoader)
@@ -72,6 +97,8 @@ def _read_yaml_text(text: str, source: str) -> Any:
                 source, f"more than {MAX_YAML_NODES} YAML nodes once aliases are expanded",
                 "a case-sized document (alias expansion is bounded)",
             )
+        if node is not None:
+            _check_unique_keys(node, source)
         return yaml.safe_load(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
