@@ -142,3 +142,30 @@ def test_section_cli_lists_every_station_and_one_in_full(capsys):
     one = json.loads(capsys.readouterr().out)
     assert one["radius"] == pytest.approx(0.3) and one["mass_per_length"] == pytest.approx(2.0)
     assert main(["section", str(EXAMPLE), "--station", "3"]) == 2
+
+
+@pytest.mark.parametrize("cell", ["nan", "NaN", "inf", "-inf"])
+def test_csv_non_finite_cell_names_line_and_column(tmp_path, cell):
+    """A NaN or an infinity in a station table is refused where it is read (it reached the
+    solver, or ran with exit 0)."""
+    path = _write(tmp_path, GOOD.replace("0.1,0.1,0,5e7", f"0.1,{cell},0,5e7", 1))
+    with pytest.raises(InputError, match="finite") as err:
+        load_case(path)
+    assert err.value.field.endswith("b.csv:3: chord")
+
+
+def test_csv_repeated_column_is_refused(tmp_path):
+    lines = GOOD.splitlines()
+    lines = [lines[0] + ",chord", lines[1] + ",m", *(row + ",0.2" for row in lines[2:])]
+    path = _write(tmp_path, "\n".join(lines) + "\n")
+    with pytest.raises(InputError, match="each column once") as err:
+        load_case(path)
+    assert err.value.field.endswith("b.csv:1: column 12") and err.value.value == "chord"
+
+
+def test_csv_with_a_byte_order_mark_reads(tmp_path):
+    """Excel's "CSV UTF-8" starts with a byte-order mark; the table reads as without it."""
+    plain = load_case(_write(tmp_path, GOOD))
+    (tmp_path / "b.csv").write_text("\ufeff" + GOOD, encoding="utf-8")
+    with_bom = load_case(tmp_path / "c.yaml")
+    assert with_bom.blade.stations == plain.blade.stations

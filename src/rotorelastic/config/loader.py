@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import itertools
+import math
 from collections.abc import Mapping
 from functools import cache
 from importlib import resources
@@ -369,7 +370,7 @@ def read_stations_csv(path: str | Path) -> list[dict[str, Any]]:
     p = Path(path)
     if not p.is_file():
         raise InputError("blade.stations", str(p), "an existing CSV file of stations")
-    text = read_text_file(p, "blade.stations")
+    text = read_text_file(p, "blade.stations").removeprefix("\ufeff")  # Excel's "CSV UTF-8"
     rows = [r for r in csv.reader(text.splitlines()) if any(c.strip() for c in r)]
     if len(rows) < 2:
         raise InputError(f"{p}:1", "(no units row)", "a header row, a units row, then stations")
@@ -383,6 +384,10 @@ def read_stations_csv(path: str | Path) -> list[dict[str, Any]]:
             raise InputError(
                 f"{p}:1: column {k + 1}", name, f"known columns: {', '.join(sorted(known))}"
             )
+    for k, name in enumerate(header):
+        if name in header[:k]:
+            raise InputError(f"{p}:1: column {k + 1}", name,
+                             f"each column once (also column {header.index(name) + 1})")
     if "radius" not in header:
         raise InputError(f"{p}:1", "(no radius column)", "a radius column is required")
     if len(units) != len(header):
@@ -411,7 +416,7 @@ def read_stations_csv(path: str | Path) -> list[dict[str, Any]]:
                 station[name] = resolve_airfoil(cell, p.parent, f"{p}:{line}: {name}")
                 continue
             if not _is_number(cell):
-                raise InputError(f"{p}:{line}: {name}", cell, "a number")
+                raise InputError(f"{p}:{line}: {name}", cell, "a finite number")
             value = cell if unit in ("", "-") else f"{cell} {unit}"
             if "/" in name:
                 couplings[name] = float(cell)
@@ -434,11 +439,11 @@ def read_stations_csv(path: str | Path) -> list[dict[str, Any]]:
 
 
 def _is_number(text: str) -> bool:
+    """A finite number (a NaN or an infinity is no value of a station)."""
     try:
-        float(text)
+        return math.isfinite(float(text))
     except ValueError:
         return False
-    return True
 
 
 def load_sweep(path: str | Path):
