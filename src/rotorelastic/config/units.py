@@ -8,6 +8,7 @@ rad/s for rotor speed).
 from __future__ import annotations
 
 import math
+import re
 from functools import cache
 from typing import Any, Final
 
@@ -85,6 +86,37 @@ def _angular_rate(quantity, text: str, field: str, allowed: str) -> float:
     return float(quantity.to("rad/s").magnitude)
 
 
+_NUMBER_AND_UNIT = re.compile(
+    r"\s*([+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d{1,3})?)\s*(.*?)\s*")
+_EXPONENT = re.compile(r"(?:\^|\*\*)\s*-?\d{1,2}(?!\d)")
+_UNIT_CHARACTERS = re.compile(r"[A-Za-z_°µΩ][A-Za-z_°µΩ*/ ()·⋅²³⁻¹]*")
+MAX_QUANTITY_LENGTH = 100
+"""Characters of a quantity string at most (a number and a unit)."""
+
+
+def _number_and_unit(text: str, field: str, allowed: str) -> tuple[float, str]:
+    """The finite magnitude and the unit text of a quantity string, read apart: the unit
+    is names, products, quotients and small integer powers (``kg*m^2``, ``N*m/rad``); no
+    arithmetic is ever evaluated (``9**9**9 m`` is refused, not computed)."""
+    if len(text) > MAX_QUANTITY_LENGTH:
+        raise InputError(field, text[:40] + "...",
+                         f"{allowed} (at most {MAX_QUANTITY_LENGTH} characters)")
+    m = _NUMBER_AND_UNIT.fullmatch(text)
+    if m is None:
+        raise InputError(field, text, allowed + " (a number, then its unit)")
+    magnitude = float(m.group(1))
+    unit = m.group(2)
+    if not unit:
+        raise InputError(field, text, allowed + " (no unit given)")
+    bare = _EXPONENT.sub("", unit)
+    if bare.startswith("1/"):
+        bare = bare[2:]
+    if not math.isfinite(magnitude) or _UNIT_CHARACTERS.fullmatch(bare) is None:
+        raise InputError(field, text, allowed + " (a number, then its unit: names, * and /, "
+                         "small integer powers)")
+    return magnitude, unit
+
+
 def parse_quantity(text: object, dimension: str, field: str) -> float:
     """The SI value of a quantity string.
 
@@ -118,13 +150,14 @@ def parse_quantity(text: object, dimension: str, field: str) -> float:
     if not isinstance(text, str):
         raise InputError(field, text, allowed)
     ureg = registry()
+    magnitude, unit_text = _number_and_unit(text, field, allowed)
     try:
-        quantity: Any = ureg.Quantity(text)
+        quantity: Any = ureg.Quantity(magnitude, ureg.parse_units(unit_text))
     except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError) as exc:
         raise InputError(field, text, allowed, f"unknown unit: {exc}") from None
     except Exception:  # pint raises assorted parser errors on malformed text
         raise InputError(field, text, allowed) from None
-    if not isinstance(quantity, ureg.Quantity) or quantity.unitless:
+    if quantity.unitless:
         raise InputError(field, text, allowed + " (no unit given)")
     try:
         if dimension == "angular_velocity":
