@@ -110,6 +110,17 @@ MAX_RANGE_POINTS = 1000
 PLOT_SUFFIXES = (".png", ".pdf", ".svg")
 
 
+def check_workers(workers: int | None) -> None:
+    """--workers: local worker processes, 0 (in this process) to four per core (more only
+    costs memory and start-up on one machine; a cluster takes --scheduler)."""
+    import os
+
+    most = 4 * (os.cpu_count() or 1)
+    if workers is not None and not 0 <= workers <= most:
+        raise InputError("--workers", workers,
+                         f"0 (in this process) to {most} (four per core of this machine)")
+
+
 def parse_range(name: str, text: str, low: float, high: float, unit: str = "",
                 single: bool = True) -> np.ndarray:
     """Values of ``START:STOP:STEP`` (or one value when ``single``), finite, within

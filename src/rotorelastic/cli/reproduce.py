@@ -11,7 +11,7 @@ from typing import Annotated
 import typer
 
 from rotorelastic.cli import app
-from rotorelastic.cli._options import output_path, stderr_console
+from rotorelastic.cli._options import check_workers, output_path, stderr_console
 from rotorelastic.errors import InputError
 
 
@@ -115,6 +115,7 @@ def reproduce(
     )
 
     output_path("--out", out, directory=True)
+    check_workers(workers)
     reading = _reading(settings)
     start = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)

@@ -82,6 +82,28 @@ def _has_structural_damping(cfg: Any) -> bool:
     return blade is not None and (blade.damping is not None or blade.file is not None)
 
 
+def _zero_thrust_with_momentum_inflow_only(cts: np.ndarray, mus: np.ndarray, cfg: Any,
+                                           inflow: Any, dynamic_inflow: Any,
+                                           text: str | None) -> None:
+    """Pitt-Peters and Peters-He inflow (steady or dynamic) have no mass flow at zero
+    thrust in hover: refused before any point, naming the option."""
+    from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO
+
+    if cts.min() > 0.0 or mus.min() >= HOVER_ADVANCE_RATIO:
+        return
+    flight = cfg.flight
+    steady = str(inflow) if inflow is not None else (
+        flight.inflow if flight is not None else "drees")
+    dynamic = str(dynamic_inflow) if dynamic_inflow is not None else (
+        flight.dynamic_inflow if flight is not None else "none")
+    finite_state = [m for m in (steady, dynamic) if m in ("pitt-peters", "peters-he")]
+    if finite_state:
+        raise InputError("--ct-sigma", text if text is not None else 0.0,
+                         f"C_T/sigma > 0 with {finite_state[0]} inflow (its mass-flow "
+                         "parameter vanishes at zero thrust in hover); zero thrust with drees "
+                         "or uniform inflow and no dynamic inflow")
+
+
 def _enum(name: str, value: str, kind: type, allowed: str):
     try:
         return kind(value)
@@ -173,6 +195,7 @@ def stability(
         if aero != "quasi-steady":
             trim_note = " (the default with unsteady aerodynamics)"
     _zero_thrust_in_hover_only(cts, mus, str(trim_kind), ct_sigma)
+    _zero_thrust_with_momentum_inflow_only(cts, mus, cfg, inflow, dynamic_inflow, ct_sigma)
     rows = stability_rows(cfg, mus, cts, aero, shear_model, how, str(trim_kind),
                           progress=not json_out, inflow=None if inflow is None else str(inflow),
                           dynamic_inflow=None if dynamic_inflow is None else str(dynamic_inflow),

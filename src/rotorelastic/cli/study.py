@@ -11,8 +11,7 @@ import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
 from rotorelastic.cli import app
-from rotorelastic.cli._options import LOGGER, output_path, stderr_console
-from rotorelastic.errors import InputError
+from rotorelastic.cli._options import LOGGER, check_workers, output_path, stderr_console
 
 
 @app.command()
@@ -44,8 +43,7 @@ def sweep(
         check_point(kind, params)
     analysis = kind.function
     store = Store(out)
-    if workers is not None and workers < 0:
-        raise InputError("--workers", workers, "must be 0 (in process) or more")
+    check_workers(workers)
     columns = (
         TextColumn("{task.description}"),
         BarColumn(),

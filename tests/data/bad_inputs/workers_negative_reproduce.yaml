@@ -1,0 +1,2 @@
+# args: reproduce --workers -1 --out out
+# field: --workers

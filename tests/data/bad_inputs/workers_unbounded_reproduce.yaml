@@ -1,0 +1,2 @@
+# args: reproduce --workers 100000 --out out
+# field: --workers
