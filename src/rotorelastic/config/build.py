@@ -180,12 +180,15 @@ def section_from_spec(
         box = build_box(case, spec, walls, where)
         hoop = HoopReduction(spec.hoop_reduction)
         return SectionModel(box_section_properties(box, model, hoop), box, walls, hoop)
-    mass = SectionMass(
-        spec.mass_per_length,
-        (spec.mass_centre.y, spec.mass_centre.z),
-        spec.inertia_flap,
-        spec.inertia_lag,
-    )
+    try:
+        mass = SectionMass(
+            spec.mass_per_length,
+            (spec.mass_centre.y, spec.mass_centre.z),
+            spec.inertia_flap,
+            spec.inertia_lag,
+        )
+    except InputError as exc:
+        raise _relocate(exc, where) from None
     if isinstance(spec, EngineeringSectionSpec):
         couplings = {}
         for key, value in spec.couplings.items():

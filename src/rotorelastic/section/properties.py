@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import enum
+import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -70,10 +71,10 @@ class SectionMass:
     def __post_init__(self) -> None:
         if not self.mass_per_length > 0:
             raise InputError("mass_per_length", self.mass_per_length, "must be positive (kg/m)")
-        if self.inertia_flap < 0 or self.inertia_lag < 0:
-            raise InputError(
-                "mass inertia", (self.inertia_flap, self.inertia_lag), "must be non-negative"
-            )
+        for name in ("inertia_flap", "inertia_lag"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise InputError(name, value, "a finite mass moment >= 0 (kg m)")
 
     @property
     def polar_inertia(self) -> float:
