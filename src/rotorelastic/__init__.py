@@ -16,11 +16,18 @@ rotorelastic`` stays light)::
     blade = build_blade(case)                      # the beam, spanwise or uniform
     modes = rotating_modes(blade)                  # rotating frequencies; fan_plot(...)
     rotor = build_rotor_model(case)                # the rotor the solvers use
-    result = trim_rotor(rotor, mu, PropulsiveTrim(...))  # or WindTunnelTrim(ct_sigma)
-    point = stability_point(case, 0.3)            # trim + modes at one condition
+    models = case_models(case)                     # loads, inflow, fixed-frame subsystems
+    solution = trim_rotor(rotor, FlightCondition(0.3, 0.07), PropulsiveTrim(vehicle),
+                          models)                  # or WindTunnelTrim(shaft_tilt)
+    point = analyse(rotor, solution)               # the modes about the trim
+    point = stability_point(case, 0.3)             # both, from a case
     point = stability_point(case, 0.3, dynamic_inflow="pitt-peters", aero="unsteady")
     points = advance_ratio_sweep(case, mus, [0.08])  # stability: StabilityPoint records
     data = points_dataset(points)                  # xarray, CF units and long names
+
+``trim_rotor`` is ``rotorelastic.trim.trim`` (the subpackage owns the name ``trim``);
+``trim_rotor`` and ``analyse`` are the one trim and the one stability verb at rotor level,
+``stability_point`` and ``advance_ratio_sweep`` their loop over a case's conditions.
 """
 
 from __future__ import annotations
@@ -43,14 +50,17 @@ _PUBLIC = {
     "build_section": "rotorelastic.config",
     "build_blade": "rotorelastic.config",
     "build_rotor_model": "rotorelastic.config",
+    "case_models": "rotorelastic.config.build",
     "rotating_modes": "rotorelastic.modes",
     "fan_plot": "rotorelastic.modes",
     "trim_rotor": "rotorelastic.trim:trim",
     "PropulsiveTrim": "rotorelastic.trim",
     "WindTunnelTrim": "rotorelastic.trim",
+    "DragBalanceTrim": "rotorelastic.trim",
     "TrimSettings": "rotorelastic.trim",
-    "trimmed_stability": "rotorelastic.stability",
-    "dynamic_inflow_stability": "rotorelastic.stability",
+    "FlightCondition": "rotorelastic.models",
+    "Models": "rotorelastic.models",
+    "analyse": "rotorelastic.stability",
     "advance_ratio_sweep": "rotorelastic.study",
     "stability_point": "rotorelastic.study",
     "points_dataset": "rotorelastic.study",

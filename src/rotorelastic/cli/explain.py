@@ -14,6 +14,7 @@ total, and the mode with the group switched off) come first.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import re
@@ -140,8 +141,12 @@ def explain(
 ) -> None:
     """Where one mode's damping comes from, and its sensitivities to the model parameters."""
     from rotorelastic.config import load_case
-    from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.config.build import case_models
+    from rotorelastic.config.vehicle import case_target
+    from rotorelastic.inflow import PerturbationInflow
+    from rotorelastic.models import FlightCondition, TrimKind
     from rotorelastic.section import ShearModel
+    from rotorelastic.stability import analyse
     from rotorelastic.stability.analysis import StabilityMethod
     from rotorelastic.stability.contributions import damping_contributions
     from rotorelastic.stability.sensitivity import (
@@ -149,8 +154,8 @@ def explain(
         retrimmed_sensitivity,
         standard_parameters,
     )
-    from rotorelastic.stability.trimmed import trimmed_stability
-    from rotorelastic.study.analyses import stability_rotor
+    from rotorelastic.study.advance import stability_rotor
+    from rotorelastic.trim import trim
 
     if not (math.isfinite(mu) and 0.0 <= mu <= 0.5):
         raise InputError("--mu", mu, "an advance ratio within [0, 0.5]")
@@ -172,13 +177,17 @@ def explain(
     rotor = stability_rotor(cfg, ShearModel(shear) if shear is not None else None)
     params = choose_parameters(standard_parameters(rotor), param)
     how = StabilityMethod(str(method))
-    vehicle = build_vehicle(cfg)
-    point = trimmed_stability(rotor, vehicle, float(ct_sigma), float(mu), how)
+    # the case's models, but the single blade: the sensitivities and contributions are
+    # those of its system (the note above says so where the case couples the inflow)
+    models = dataclasses.replace(case_models(cfg), dynamic_inflow=PerturbationInflow.NONE)
+    solution = trim(rotor, FlightCondition(float(mu), float(ct_sigma)),
+                    case_target(cfg, TrimKind.PROPULSIVE), models)
+    point = analyse(rotor, solution, models, how)
     if mode not in point.result.labels:
         raise InputError("--mode", mode, f"one of the modes present: "
                          f"{', '.join(point.result.labels)}")
     if retrim:
-        sens = retrimmed_sensitivity(rotor, vehicle, float(ct_sigma), float(mu), point, params)
+        sens = retrimmed_sensitivity(rotor, point, params)
     else:
         sens = point_sensitivity(rotor, point, params)
     m = sens.mode(mode)
@@ -189,7 +198,8 @@ def explain(
     doc = explain_document(sens, mode, top)
     doc.update({"case": str(case), "mu": float(mu), "ct_sigma": float(ct_sigma)})
     try:
-        contrib = damping_contributions(rotor, point.equilibrium, mode, how)
+        assert solution.equilibrium is not None
+        contrib = damping_contributions(rotor, solution.equilibrium, mode, how)
         doc["contributions"] = contributions_rows(contrib)
     except InputError as exc:  # a load model the split does not cover (C81, unsteady)
         doc["contributions"] = None

@@ -79,12 +79,11 @@ def trim_command(
 ) -> None:
     """Coupled trim and periodic blade response at one advance ratio."""
     from rotorelastic.config import build_rotor_model, load_case
-    from rotorelastic.config.build import steady_inflow
-    from rotorelastic.config.vehicle import build_vehicle
-    from rotorelastic.inflow import SteadyInflow
+    from rotorelastic.config.build import case_models
+    from rotorelastic.config.vehicle import case_target
+    from rotorelastic.models import FlightCondition, TrimKind
     from rotorelastic.response.timefe import TimeMesh
-    from rotorelastic.trim import PropulsiveTrim, TrimSettings, WindTunnelTrim, trim_dataset
-    from rotorelastic.trim.finite_state import trim_with_inflow
+    from rotorelastic.trim import TrimSettings, WindTunnelTrim, trim, trim_dataset
     output_path("--plot", plot, PLOT_SUFFIXES)
     output_path("--save", save, (".nc",))
     if modes is not None and modes < 1:
@@ -97,12 +96,11 @@ def trim_command(
     if target_ct is None:
         raise InputError("--ct-sigma", None, "give --ct-sigma or flight.ct_sigma in the case")
     rotor = build_rotor_model(cfg, n_modes=modes)
-    target = (WindTunnelTrim(target_ct, math.radians(shaft_tilt)) if wind_tunnel
-              else PropulsiveTrim(build_vehicle(cfg), target_ct))
-    steady = steady_inflow(cfg) if inflow is None else SteadyInflow(str(inflow))
+    target = (WindTunnelTrim(math.radians(shaft_tilt)) if wind_tunnel
+              else case_target(cfg, TrimKind.PROPULSIVE))
+    models = case_models(cfg, inflow=None if inflow is None else str(inflow))
     settings = TrimSettings(mesh=TimeMesh(time_elements, time_order))
-    harmonics = cfg.flight.inflow_harmonics if cfg.flight is not None else 1
-    solution = trim_with_inflow(rotor, mu, target, steady, settings, harmonics)
+    solution = trim(rotor, FlightCondition(mu, target_ct), target, models, settings)
     ds = trim_dataset(solution)
     if save is not None:
         write_atomically(save, ds.to_netcdf)

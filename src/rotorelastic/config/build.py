@@ -44,6 +44,8 @@ from rotorelastic.constants import SEA_LEVEL_DENSITY, SEA_LEVEL_SPEED_OF_SOUND
 from rotorelastic.errors import InputError
 from rotorelastic.frames import GENERALIZED_STRAINS
 from rotorelastic.inflow import PerturbationInflow, SteadyInflow
+from rotorelastic.inflow.dynamic import MAX_HARMONICS
+from rotorelastic.models import Aerodynamics, Models, choice
 from rotorelastic.modes.basis import DEFAULT_BASIS, MODAL_AXIAL_BASIS
 from rotorelastic.rotor import AxialTreatment, RotorModel, build_rotor
 from rotorelastic.rotor.model import TipLoss
@@ -620,3 +622,43 @@ def perturbation_inflow(case: Case) -> tuple[PerturbationInflow, int]:
     if case.flight is None:
         return PerturbationInflow.NONE, 1
     return PerturbationInflow(case.flight.dynamic_inflow), int(case.flight.inflow_harmonics)
+
+
+def case_models(
+    case: Case,
+    *,
+    aero: Aerodynamics | str | None = None,
+    inflow: SteadyInflow | str | None = None,
+    dynamic_inflow: PerturbationInflow | str | None = None,
+    harmonics: int | None = None,
+) -> Models:
+    """The case's :class:`~rotorelastic.models.Models` (``flight.inflow``,
+    ``flight.dynamic_inflow``, ``flight.inflow_harmonics``; quasi-steady loads), each
+    choice replaced where given (the CLI's ``--aero``, ``--inflow``, ``--dynamic-inflow``,
+    ``--inflow-harmonics``).
+
+    Raises
+    ------
+    InputError
+        A choice that is not one of its values (named by its CLI option), or a combination
+        the models refuse (Peters–He inflow with Leishman–Beddoes loads).
+    """
+    case_dynamic, case_harmonics = perturbation_inflow(case)
+    if harmonics is not None and (isinstance(harmonics, bool) or not isinstance(harmonics, int)
+                                  or not 0 <= harmonics <= MAX_HARMONICS):
+        raise InputError("--inflow-harmonics", harmonics,
+                         f"an integer between 0 and {MAX_HARMONICS}")
+    try:
+        return Models(
+            aero=Aerodynamics.QUASI_STEADY if aero is None else choice(Aerodynamics, aero,
+                                                                       "--aero"),
+            inflow=steady_inflow(case) if inflow is None else choice(SteadyInflow, inflow,
+                                                                     "--inflow"),
+            dynamic_inflow=case_dynamic if dynamic_inflow is None else choice(
+                PerturbationInflow, dynamic_inflow, "--dynamic-inflow"),
+            harmonics=case_harmonics if harmonics is None else harmonics,
+        )
+    except InputError as exc:
+        if exc.field == "inflow":
+            raise InputError("--inflow", exc.value, exc.allowed) from None
+        raise

@@ -1,9 +1,12 @@
-"""From a case's ``vehicle`` block to the trim's :class:`~rotorelastic.trim.Vehicle`."""
+"""From a case's ``vehicle`` block to the trim's :class:`~rotorelastic.trim.Vehicle` and
+target."""
 
 from __future__ import annotations
 
 from rotorelastic.config.schema import Case
 from rotorelastic.errors import InputError
+from rotorelastic.models import TrimKind
+from rotorelastic.trim import DragBalanceTrim, PropulsiveTrim
 from rotorelastic.trim.vehicle import Vehicle
 
 
@@ -33,3 +36,15 @@ def build_vehicle(case: Case) -> Vehicle:
         )
     except InputError as exc:
         raise exc from None
+
+
+def case_target(case: Case, kind: TrimKind) -> PropulsiveTrim | DragBalanceTrim:
+    """The trim target of a case: the helicopter in free flight (``PropulsiveTrim`` of its
+    vehicle), or the rotor on a balance at the shaft tilt that balances the vehicle's
+    flat-plate drag (``DragBalanceTrim``; no drag, no tilt, without a vehicle block)."""
+    if kind is TrimKind.PROPULSIVE:
+        if case.vehicle is None:
+            raise InputError("vehicle", "(missing)",
+                             "--trim propulsive needs the case's vehicle")
+        return PropulsiveTrim(build_vehicle(case))
+    return DragBalanceTrim(case.vehicle.flat_plate_area if case.vehicle is not None else 0.0)

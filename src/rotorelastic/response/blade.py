@@ -99,6 +99,24 @@ class BladeResponse:
                 "axial": f["u"][:, -1]}
 
 
+@dataclass(frozen=True, eq=False)
+class LoadCorrection:
+    """Loads added to the quasi-steady model's in a trim (a load-correction iteration).
+
+    Attributes
+    ----------
+    modal : callable
+        ``modal(psi) -> (nq, n)``: a modal force of azimuth alone added to the blade's
+        equations (e.g. the unsteady-minus-quasi-steady aerodynamic loads of a response).
+    hub : ndarray (6,)
+        Added to the hub coefficients (C_X, C_Y, C_T, C_Mx, C_My, C_Q) of every
+        evaluation.
+    """
+
+    modal: Callable[[NDArray], NDArray]
+    hub: NDArray
+
+
 def corrected_force(
     force: Callable[[NDArray, NDArray, NDArray], NDArray],
     correction: Callable[[NDArray], NDArray] | None,

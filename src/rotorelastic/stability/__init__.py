@@ -1,53 +1,50 @@
 """Stability stage: linearization about the periodic response, Floquet and
-constant-coefficient eigenanalysis, the trimmed stability point.
+constant-coefficient eigenanalysis, fixed-frame subsystems in multiblade coordinates.
 
 Public API::
 
-    trimmed_stability(rotor, vehicle, ct_sigma, mu, method) -> TrimmedStability
-    stability(system, method, reference) -> StabilityResult
-    linearize.linearize(rotor, controls, flight, response) -> PeriodicLinearSystem
-    (the submodule keeps its name; the function is not re-exported here)
-    floquet_stability(system), constant_coefficient_stability(system)
-    StabilityMethod (floquet, constant), StabilityResult (labels, damping, frequency,
-    least_damped, unstable)
+    analyse(rotor, trim, models, method) -> TrimmedStability   # the one stability verb
+        (.result: StabilityResult with labels, damping, frequency, least_damped, unstable;
+         .to_xarray())
+    stability(system, method, reference) -> StabilityResult      # of a linear system
+    StabilityMethod (floquet, constant)
     # why a mode is damped as it is
     damping_contributions(rotor, equilibrium, mode) -> DampingContributions (.to_xarray())
-    point_sensitivity(rotor, trimmed_point, parameters) -> Sensitivity (.to_xarray())
+    point_sensitivity(rotor, point, parameters) -> Sensitivity (.to_xarray())
+    retrimmed_sensitivity(rotor, point, parameters) -> Sensitivity
     standard_parameters(rotor): K[i,j], k_h, k_v, lock_number, precone, pretwist, c_d0, ...
-    # the N blades coupled through dynamic inflow, in multiblade coordinates
-    dynamic_inflow_stability(rotor, equilibrium, InflowModel, method, aero=None)
-        -> DynamicInflowStability (.result: MultibladeResult, labels "lag 1 regressive", ...)
-    multiblade_system(rotor, blade_system, channels, coupling), multiblade_stability(system)
+    # the N blades coupled with fixed-frame subsystems, in multiblade coordinates
+    FixedFrameSubsystem (protocol), InflowSubsystem, FixedFrameCoupling
+    multiblade_system(rotor, blade_system, couplings), multiblade_stability(system)
 """
 
-from rotorelastic.stability.analysis import (
-    StabilityMethod,
-    StabilityResult,
-    constant_coefficient_stability,
-    floquet_stability,
-    stability,
-)
+from rotorelastic.stability.analysis import StabilityMethod, StabilityResult, stability
 from rotorelastic.stability.contributions import DampingContributions, damping_contributions
-from rotorelastic.stability.linearize import PeriodicLinearSystem, select_modes
+from rotorelastic.stability.fixed_frame import (
+    FixedFrameCoupling,
+    FixedFrameSubsystem,
+    InflowSubsystem,
+)
+from rotorelastic.stability.linearize import PeriodicLinearSystem
 from rotorelastic.stability.multiblade import (
-    DynamicInflowStability,
     MultibladeResult,
     MultibladeSystem,
-    dynamic_inflow_stability,
     multiblade_stability,
     multiblade_system,
 )
+from rotorelastic.stability.point import TrimmedStability, analyse
 from rotorelastic.stability.sensitivity import (
     Sensitivity,
     point_sensitivity,
     retrimmed_sensitivity,
     standard_parameters,
 )
-from rotorelastic.stability.trimmed import TrimmedStability, trimmed_stability
 
 __all__ = [
     "DampingContributions",
-    "DynamicInflowStability",
+    "FixedFrameCoupling",
+    "FixedFrameSubsystem",
+    "InflowSubsystem",
     "MultibladeResult",
     "MultibladeSystem",
     "PeriodicLinearSystem",
@@ -55,16 +52,12 @@ __all__ = [
     "StabilityMethod",
     "StabilityResult",
     "TrimmedStability",
-    "constant_coefficient_stability",
+    "analyse",
     "damping_contributions",
-    "dynamic_inflow_stability",
-    "floquet_stability",
     "multiblade_stability",
     "multiblade_system",
     "point_sensitivity",
     "retrimmed_sensitivity",
-    "select_modes",
     "stability",
     "standard_parameters",
-    "trimmed_stability",
 ]

@@ -158,6 +158,7 @@ from rotorelastic.beam import assemble
 from rotorelastic.beam.derive import STIFFNESS_ENTRIES
 from rotorelastic.beam.model import formed
 from rotorelastic.errors import InputError, SolutionError
+from rotorelastic.response.equilibrium import Equilibrium
 from rotorelastic.rotor import AxialTreatment, RotorModel
 from rotorelastic.rotor.jacobian import structural_tangents, tangent_jacobian
 from rotorelastic.stability.analysis import (
@@ -166,7 +167,6 @@ from rotorelastic.stability.analysis import (
     constant_coefficient_stability,
     floquet_stability,
 )
-from rotorelastic.stability.equilibrium import Equilibrium
 from rotorelastic.stability.linearize import (
     PeriodicLinearSystem,
     first_order,

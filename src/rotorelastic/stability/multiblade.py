@@ -64,6 +64,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -71,49 +72,21 @@ from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 
 from rotorelastic.errors import InputError
-from rotorelastic.inflow.dynamic import InflowModel
 from rotorelastic.modes import ModeKind
 from rotorelastic.modes.vibration import KINDS
-from rotorelastic.rotor import BladeState, RotorModel
-from rotorelastic.rotor.inflow import (
-    InflowChannels,
-    InflowCoupling,
-    ShiftedInflow,
-    inflow_coupling,
-    inflow_linearization,
-    normal_force,
-    shape_values,
-    steady_mass_flow,
-)
-from rotorelastic.rotor.jacobian import modal_directions, structural_tangents
-from rotorelastic.rotor.unsteady import UnsteadyAero, evaluate_state
+from rotorelastic.rotor import RotorModel
 from rotorelastic.stability.analysis import (
     StabilityMethod,
     StabilityResult,
     basis_ordinals,
     resolve_frequencies,
 )
-from rotorelastic.stability.equilibrium import Equilibrium
+from rotorelastic.stability.fixed_frame import INFLOW_LABEL, FixedFrameCoupling
 from rotorelastic.stability.floquet import transition_matrix_magnus
-from rotorelastic.stability.linearize import (
-    PeriodicLinearSystem,
-    first_order,
-    system_from_matrices,
-)
-from rotorelastic.stability.unsteady import (
-    STATE_SCALE,
-    UnsteadyEquilibrium,
-    linearize_unsteady,
-    state_samples,
-    unsteady_equilibrium,
-)
+from rotorelastic.stability.linearize import PeriodicLinearSystem
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
-
-INFLOW_LABEL = "inflow"
-"""Label of modes carried by the inflow states."""
-
 
 @dataclass(frozen=True)
 class MultibladeCoordinate:
@@ -174,10 +147,12 @@ class MultibladeSystem:
         n, modal coordinates per blade.
     aero_states : int
         n_a, aerodynamic states per blade.
-    inflow_states : tuple of str
-        Names of the inflow states (empty without dynamic inflow).
+    fixed_states : tuple of str
+        Names of the fixed-frame subsystems' states (empty without any).
     blade_labels : tuple of str
         ``"lag 1"``, ... of the blade's basis modes.
+    fixed_labels : tuple of str
+        The label of each fixed-frame state's subsystem (``"inflow"``).
     """
 
     system: PeriodicLinearSystem
@@ -185,72 +160,65 @@ class MultibladeSystem:
     coordinates: tuple[MultibladeCoordinate, ...]
     blade_modes: int
     aero_states: int
-    inflow_states: tuple[str, ...]
+    fixed_states: tuple[str, ...]
     blade_labels: tuple[str, ...]
+    fixed_labels: tuple[str, ...] = ()
+
+    @property
+    def groups(self) -> tuple[str, ...]:
+        """The fixed-frame subsystems' labels, each once, in the order of their states."""
+        return tuple(dict.fromkeys(self.fixed_labels))
 
 
 def multiblade_system(
     rotor: RotorModel,
     blade: PeriodicLinearSystem,
-    channels: InflowChannels | None = None,
-    coupling: InflowCoupling | None = None,
-    state_scale: float = 1.0,
+    couplings: Sequence[FixedFrameCoupling] = (),
 ) -> MultibladeSystem:
-    """Couple N copies of the single-blade system (and the inflow) in multiblade coordinates.
+    """Couple N copies of the single-blade system (and the fixed-frame subsystems) in
+    multiblade coordinates.
 
     Parameters
     ----------
     rotor : RotorModel
-        The rotor (number of blades, modal mass).
+        The rotor (number of blades).
     blade : PeriodicLinearSystem
         The single-blade system, sampled at a number of azimuths divisible by N (blade b
         then falls on the samples shifted by b ns / N).
-    channels, coupling : optional
-        The blade's inflow couplings at ``blade.psi`` and the inflow model's description;
-        both or neither (without them the blades are uncoupled and the system is the
-        multiblade form of N independent blades).
-    state_scale : float
-        s of the blade system's aerodynamic states (x_sys = s x,
-        ``stability.unsteady.STATE_SCALE``), where it has them.
+    couplings : sequence of FixedFrameCoupling
+        The fixed-frame subsystems linearized at ``blade.psi``
+        (``stability.fixed_frame``), their states in this order after the blades'
+        (without any the blades are uncoupled and the system is the multiblade form of
+        N independent blades).
     """
     nb = int(rotor.blades)
     ns, m, n = blade.n_samples, blade.size, blade.n_modes
     if ns % nb:
         raise InputError("samples", ns, f"a multiple of the number of blades ({nb})")
-    if (channels is None) != (coupling is None):
-        raise InputError("channels/coupling", (channels is None, coupling is None),
-                         "both the inflow channels and the coupling, or neither")
-    if (coupling is not None and channels is not None and m != 2 * n
-            and (channels.state_forcing is None or channels.loads_states is None)):
-        raise InputError("channels", f"{m - 2 * n} aerodynamic states per blade",
-                         "the inflow channels of the aerodynamic states (unsteady_channels)")
-    nx = 0 if coupling is None else coupling.n_states
+    for c in couplings:
+        if c.blade_forcing.shape != (ns, m, c.size) or c.blade_loads.shape != (ns, c.size, m):
+            raise InputError("couplings", c.label,
+                             f"blocks at the blade system's {ns} azimuths and {m} states")
+    sizes = [c.size for c in couplings]
+    nx = sum(sizes)
     shift = ns // nb
     index = (np.arange(ns)[:, None] + shift * np.arange(nb)[None, :]) % ns  # (ns, nb)
-    psi_b = blade.psi[:, None] + 2 * np.pi * np.arange(nb)[None, :] / nb
     size = nb * m + nx
     nm = nb * m
     blocks = blade.matrices[index]  # (ns, nb, m, m): each blade's A at its azimuth
-    bx = np.zeros((ns, nb, m, nx))  # blade b's rows, inflow columns
-    xb = np.zeros((ns, nb, nx, m))  # inflow rows, blade b's columns
+    bx = np.zeros((ns, nb, m, nx))  # blade b's rows, subsystem columns
+    xb = np.zeros((ns, nb, nx, m))  # subsystem rows, blade b's columns
     xx = np.zeros((ns, nx, nx))
-    if coupling is not None and channels is not None:
-        minv = np.linalg.inv(rotor.modal_mass)
-        dyn = coupling.dynamics
-        b_in = dyn.input_matrix
-        xx[:] = dyn.state_matrix
+    start = 0
+    for c in couplings:
+        sl = slice(start, start + c.size)
+        xx[:, sl, sl] = c.dynamics
         for b in range(nb):
-            s_w = coupling.state_weights(psi_b[:, b])  # (ns, nf, nx)
-            l_w = b_in @ coupling.load_weights(psi_b[:, b])  # (ns, nx, nf)
             k = index[:, b]
-            bx[:, b, n:2 * n] = -minv @ channels.forcing[k] @ s_w
-            xb[:, b, :, :n] = l_w @ channels.loads_r[k]
-            xb[:, b, :, n:2 * n] = l_w @ channels.loads_rd[k]
-            xx += l_w @ channels.loads_inflow[k] @ s_w
-            if m > 2 * n:
-                assert channels.state_forcing is not None and channels.loads_states is not None
-                bx[:, b, 2 * n:] = state_scale * channels.state_forcing[k] @ s_w
-                xb[:, b, :, 2 * n:] = l_w @ channels.loads_states[k] / state_scale
+            bx[:, b, :, sl] = c.blade_forcing[k]
+            xb[:, b, sl, :] = c.blade_loads[k]
+            xx[:, sl, sl] += c.feedback[k]
+        start += c.size
     # z_ibc = Tr z_mbc with Tr = T (x) I_m + T' (x) P, P taking displacements to the rate
     # slots (P^2 = 0): Tr^-1 = T^-1 (x) I_m - T^-1 T' T^-1 (x) P, and the blades' block
     # Tr^-1 (A_ibc Tr - Tr') is formed blade by blade (A_ibc is block diagonal there)
@@ -304,8 +272,9 @@ def multiblade_system(
     ordinals = basis_ordinals(blade.coordinate_kinds, blade.coordinate_frequencies)
     return MultibladeSystem(
         system, nb, multiblade_coordinates(nb), n, na,
-        () if coupling is None else tuple(coupling.dynamics.states),
+        tuple(name for c in couplings for name in c.states),
         tuple(ordinals[i] for i in range(n)),
+        tuple(c.label for c in couplings for _ in c.states),
     )
 
 
@@ -336,16 +305,19 @@ def quasi_steady_inflow(mb: MultibladeSystem) -> MultibladeSystem:
     system z' = (A_zz - A_zx A_xx^-1 A_xz) z: the limit of the dynamic model as its time
     constants go to zero (a singular perturbation: the blade roots converge as O(M)).
     """
-    nx = len(mb.inflow_states)
+    nx = len(mb.fixed_states)
     if not nx:
         return mb
+    if set(mb.fixed_labels) != {INFLOW_LABEL}:
+        raise InputError("system", ", ".join(mb.groups), "a system whose only fixed-frame "
+                         "states are the inflow's")
     a = mb.system.matrices
     nz = a.shape[-1] - nx
     a_zz, a_zx = a[:, :nz, :nz], a[:, :nz, nz:]
     a_xz, a_xx = a[:, nz:, :nz], a[:, nz:, nz:]
     reduced = a_zz - a_zx @ np.linalg.solve(a_xx, a_xz)
     system = dataclasses.replace(mb.system, matrices=reduced)
-    return dataclasses.replace(mb, system=system, inflow_states=())
+    return dataclasses.replace(mb, system=system, fixed_states=(), fixed_labels=())
 
 
 def _forms(coords: tuple[MultibladeCoordinate, ...]) -> tuple[str, ...]:
@@ -418,11 +390,12 @@ def _labels(mb: MultibladeSystem, eta: ComplexArray, vec: ComplexArray,
     labels: list[str] = []
     kinds: list[ModeKind | None] = []
     blade_frequency = np.array(eta.imag, dtype=float)
-    counts = {"aero": 0, INFLOW_LABEL: 0}
+    groups = ("aero", *mb.groups)
+    counts = dict.fromkeys(groups, 0)
     seen: dict[str, int] = {}
     for mode in range(vec.shape[1]):
         if not is_structural[mode]:
-            name = INFLOW_LABEL if holder[mode] == 2 else "aero"
+            name = groups[holder[mode] - 1]
             counts[name] += 1
             labels.append(f"{name} {counts[name]}")
             kinds.append(None)
@@ -454,7 +427,8 @@ def _differential_sign(mb: MultibladeSystem) -> FloatArray:
 
 def _holders(mb: MultibladeSystem, vec: ComplexArray) -> NDArray[np.int_]:
     """Which group of states holds each mode: 0 the blades' motion, 1 the aerodynamic
-    states, 2 the inflow states, by participation factors.
+    states, 2, 3, ... the fixed-frame subsystems (``mb.groups``), by participation
+    factors.
 
     The participation of state j in mode i is |w_ij v_ji| (w the left eigenvectors, the
     rows of V^-1), normalized over the states (Perez-Arriaga, Verghese & Schweppe 1982):
@@ -466,9 +440,12 @@ def _holders(mb: MultibladeSystem, vec: ComplexArray) -> NDArray[np.int_]:
     left = np.linalg.inv(vec)
     part = np.abs(left.T * vec)  # (states, modes)
     part /= np.maximum(part.sum(axis=0, keepdims=True), 1e-300)
-    edges = (0, 2 * nb * n, 2 * nb * n + nb * na, mb.system.size)
-    groups = np.stack([part[lo:hi].sum(axis=0) for lo, hi in itertools.pairwise(edges)])
-    return np.argmax(groups, axis=0)
+    edges = (0, 2 * nb * n, 2 * nb * n + nb * na)
+    rows = [part[lo:hi].sum(axis=0) for lo, hi in itertools.pairwise(edges)]
+    fixed = part[2 * nb * n + nb * na:]
+    labels = np.array(mb.fixed_labels)
+    rows += [fixed[labels == g].sum(axis=0) for g in mb.groups]
+    return np.argmax(np.stack(rows), axis=0)
 
 
 def _floquet(mb: MultibladeSystem, steps: int | None) -> tuple[ComplexArray, ComplexArray]:
@@ -517,96 +494,6 @@ def multiblade_stability(
                             np.exp(mb.system.period * eta), blade_frequency=rotating)
 
 
-def unsteady_channels(
-    rotor: RotorModel,
-    aero: UnsteadyAero,
-    equilibrium: UnsteadyEquilibrium,
-    samples: int,
-    shapes: tuple,
-    step: float = 1e-7,
-) -> InflowChannels:
-    """The blade's inflow channels with the Leishman–Beddoes states, at ``samples``
-    azimuths of the equilibrium's state grid.
-
-    Forward differences (``step``) of the LB aerodynamic modal loads, of the state rates
-    x' = E u - p x and of the load integrals (from the LB section loads) in the physical
-    directions of the modal coordinates and rates (``rotor.jacobian.modal_directions``),
-    in each aerodynamic state and in each inflow shape; separated-flow states, where the
-    equilibrium has them, frozen as in ``stability.unsteady.linearize_unsteady``.
-    """
-    sel, psi, r, rd, x = state_samples(equilibrium, samples)
-    nq, n = r.shape
-    xshape = x.shape[1:]
-    na = int(np.prod(xshape))
-    nf = len(shapes)
-    radius = rotor.stations
-    f = shape_values(rotor, shapes)
-    n_dir = 1 + 2 * n + na + nf
-    # physical directions of dr, dr' (the tangent linearization's: the axial DOF follow
-    # their linearized condensation); the states and inflow directions move nothing
-    *_, state, _, _, g_q, e_d, w_q = structural_tangents(rotor, equilibrium.controls, psi,
-                                                         r, rd)
-    dq, dqd = modal_directions(g_q, e_d, w_q)  # (nq, 2n, nd)
-    nd = dq.shape[-1]
-    qq = np.repeat(state.q[:, None], n_dir, axis=1)
-    qqd = np.repeat(state.qd[:, None], n_dir, axis=1)
-    qq[:, 1:1 + 2 * n] += step * dq
-    qqd[:, 1:1 + 2 * n] += step * dqd
-    xx = np.repeat(x.reshape(nq, 1, na), n_dir, axis=1)
-    xx[:, 1 + 2 * n:1 + 2 * n + na] += step * np.eye(na)
-    shift = np.zeros((nq, n_dir, *radius.shape))
-    shift[:, 1 + 2 * n + na:] = step * f[None]
-    flight = dataclasses.replace(equilibrium.flight, inflow=ShiftedInflow(
-        equilibrium.flight.inflow, shift.reshape(nq * n_dir, *radius.shape)))
-    stall = None if equilibrium.stall is None else equilibrium.stall.take(
-        np.repeat(sel, n_dir))
-    batch = BladeState(np.repeat(psi, n_dir), qq.reshape(-1, nd), qqd.reshape(-1, nd),
-                       np.zeros((nq * n_dir, nd)), np.repeat(state.pitch, n_dir))
-    ev = evaluate_state(rotor, aero, equilibrium.controls, flight, batch,
-                        xx.reshape(nq * n_dir, *xshape), structure=False, stall=stall)
-    integrals = np.einsum("peg,keg->pk", normal_force(rotor, ev.sections),
-                          f).reshape(nq, n_dir, nf)
-    residual = ev.residual.reshape(nq, n_dir, n)
-    rate = ev.state_rate.reshape(nq, n_dir, na)
-
-    def d(values, lo, hi):
-        return np.transpose((values[:, lo:hi] - values[:, :1]) / step, (0, 2, 1))
-
-    a0 = 1 + 2 * n + na
-    return InflowChannels(
-        psi,
-        forcing=d(residual, a0, n_dir),
-        loads_r=d(integrals, 1, 1 + n),
-        loads_rd=d(integrals, 1 + n, 1 + 2 * n),
-        loads_inflow=d(integrals, a0, n_dir),
-        state_forcing=d(rate, a0, n_dir),
-        loads_states=d(integrals, 1 + 2 * n, a0),
-    )
-
-
-@dataclass(frozen=True, eq=False)
-class DynamicInflowStability:
-    """Modes of the coupled rotor with dynamic inflow about one equilibrium.
-
-    Attributes
-    ----------
-    blade : PeriodicLinearSystem
-        The single-blade perturbation system.
-    coupling : InflowCoupling
-    system : MultibladeSystem
-    result : MultibladeResult
-    """
-
-    blade: PeriodicLinearSystem
-    coupling: InflowCoupling
-    system: MultibladeSystem
-    result: MultibladeResult
-
-    @property
-    def lag_damping(self) -> float:
-        return self.result.lag_damping
-
-
 def multiblade_samples(samples: int, blades: int) -> int:
     """The least number of azimuths >= ``samples`` divisible by 2 N (so that each blade
     falls on the samples and Magnus steps use them)."""
@@ -614,73 +501,15 @@ def multiblade_samples(samples: int, blades: int) -> int:
     return int(math.ceil(samples / step) * step)
 
 
-def dynamic_inflow_stability(
-    rotor: RotorModel,
-    equilibrium: Equilibrium | UnsteadyEquilibrium,
-    model: InflowModel = InflowModel.PITT_PETERS,
-    method: StabilityMethod = StabilityMethod.FLOQUET,
-    *,
-    harmonics: int = 1,
-    max_radial: int | None = None,
-    samples: int = 72,
-    aero: UnsteadyAero | None = None,
-) -> DynamicInflowStability:
-    """Stability of the N blades coupled through the dynamic inflow, about an equilibrium.
-
-    The perturbation inflow model is linearized about the equilibrium's steady inflow
-    (its mass flow and wake skew, ``rotor.inflow.steady_mass_flow``), whichever steady
-    model the trim used (Drees, uniform or Pitt–Peters).
-
-    Parameters
-    ----------
-    rotor : RotorModel
-        With quasi-steady section loads.
-    equilibrium : Equilibrium
-        A trimmed (or fixed-control) periodic equilibrium with a steady inflow.
-    model : InflowModel
-        Pitt–Peters (3 states) or Peters–He (``harmonics``, ``max_radial``).
-    method : StabilityMethod
-    samples : int
-        Azimuths per rev, rounded up to a multiple of 2 N.
-    aero : UnsteadyAero, optional
-        Leishman–Beddoes loads with their states in each blade's equations (the
-        equilibrium re-solved with them at its controls, as ``analyse_unsteady``, unless
-        it is an ``UnsteadyEquilibrium``); the inflow drives the states through the
-        blade's angle of attack.
-    """
-    ns = multiblade_samples(samples, rotor.blades)
-    coupling = inflow_coupling(rotor, model, steady_mass_flow(equilibrium.flight), harmonics,
-                               max_radial)
-    if aero is not None:
-        ueq = (equilibrium if isinstance(equilibrium, UnsteadyEquilibrium) else
-               unsteady_equilibrium(rotor, aero, equilibrium.controls, equilibrium.flight,
-                                    quasi_steady=equilibrium))
-        blade = linearize_unsteady(rotor, aero, ueq, samples=ns)
-        channels = unsteady_channels(rotor, aero, ueq, ns, coupling.shapes)
-        system = multiblade_system(rotor, blade, channels, coupling, state_scale=STATE_SCALE)
-        return DynamicInflowStability(blade, coupling, system,
-                                      multiblade_stability(system, method))
-    psi = np.arange(ns) * 2 * np.pi / ns
-    r, rd = equilibrium.response.evaluate(psi)
-    k, c, channels = inflow_linearization(rotor, equilibrium.controls, equilibrium.flight,
-                                          psi, r, rd, coupling.shapes)
-    blade = system_from_matrices(rotor, psi, first_order(rotor.modal_mass, k, c))
-    system = multiblade_system(rotor, blade, channels, coupling)
-    return DynamicInflowStability(blade, coupling, system, multiblade_stability(system, method))
-
-
 __all__ = [
     "INFLOW_LABEL",
-    "DynamicInflowStability",
     "MultibladeCoordinate",
     "MultibladeResult",
     "MultibladeSystem",
-    "dynamic_inflow_stability",
     "multiblade_coordinates",
     "multiblade_samples",
     "multiblade_stability",
     "multiblade_system",
     "multiblade_transform",
     "quasi_steady_inflow",
-    "unsteady_channels",
 ]

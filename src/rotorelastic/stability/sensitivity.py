@@ -100,20 +100,19 @@ from rotorelastic.beam.spanwise import StructuralDamping
 from rotorelastic.errors import InputError
 from rotorelastic.frames import GENERALIZED_STRAINS
 from rotorelastic.modes import ModeKind
+from rotorelastic.response.equilibrium import Equilibrium
 from rotorelastic.rotor import RotorModel
 from rotorelastic.rotor.jacobian import structural_tangents, tangent_jacobian
 from rotorelastic.rotor.model import _with_modal_damping
 from rotorelastic.section import ShearModel
 from rotorelastic.section.properties import corrected_stiffness
 from rotorelastic.stability.analysis import StabilityMethod, StabilityResult
-from rotorelastic.stability.equilibrium import Equilibrium
 from rotorelastic.stability.linearize import PeriodicLinearSystem, first_order
 
 if TYPE_CHECKING:
     import xarray as xr
 
-    from rotorelastic.stability.trimmed import TrimmedStability
-    from rotorelastic.trim.vehicle import Vehicle
+    from rotorelastic.stability.point import TrimmedStability
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -854,8 +853,17 @@ def point_sensitivity(
     parameters: Sequence[Parameter] | None = None,
     **options,
 ) -> Sensitivity:
-    """Frozen-equilibrium sensitivities of a trimmed stability point
-    (``stability.trimmed.trimmed_stability``)."""
+    """Frozen-equilibrium sensitivities of a stability point (``stability.analyse``) of
+    the single blade with quasi-steady loads.
+
+    Raises
+    ------
+    InputError
+        A point with fixed-frame subsystems or Leishman–Beddoes states, whose system
+        derivative this does not form.
+    """
+    _single_blade(point)
+    assert isinstance(point.equilibrium, Equilibrium)  # quasi-steady loads
     return stability_sensitivity(rotor, point.equilibrium, point.system, point.result,
                                  parameters, **options)
 
@@ -877,42 +885,54 @@ def _nearest(exponents: ComplexArray, targets: ComplexArray) -> ComplexArray:
     return np.array(out)
 
 
+def _single_blade(point: TrimmedStability) -> None:
+    if point.multiblade is not None or point.models.aero.has_states:
+        raise InputError("models", point.models.describe(),
+                         "quasi-steady loads without fixed-frame subsystems (the single "
+                         "blade's system derivative)")
+
+
 def retrimmed_sensitivity(
     rotor: RotorModel,
-    vehicle: Vehicle,
-    ct_sigma: float,
-    advance_ratio: float,
     point: TrimmedStability,
     parameters: Sequence[Parameter],
     *,
     relative_step: float = RELATIVE_STEP,
 ) -> Sensitivity:
-    """Total derivatives: the point re-trimmed with each perturbed rotor, eigenvalues
-    differenced centrally (two trims per parameter, each started from the nominal trim).
+    """Total derivatives: the point re-trimmed with each perturbed rotor (its trim's
+    condition, target and models), eigenvalues differenced centrally (two trims per
+    parameter, each started from the nominal trim).
 
     Parameters
     ----------
-    rotor, vehicle, ct_sigma, advance_ratio
-        As given to ``trimmed_stability`` for ``point``.
+    rotor : RotorModel
+        The rotor of ``point``.
     point : TrimmedStability
-        The nominal point.
+        The nominal point, about a trim (``stability.analyse`` of ``trim.trim``).
     parameters : sequence of Parameter
     relative_step : float
         Step of the differences, a fraction of each parameter's scale (-).
     """
-    from rotorelastic.stability.trimmed import trimmed_stability
+    from rotorelastic.stability.point import analyse
+    from rotorelastic.trim import trim
 
+    nominal = point.trim
+    if nominal is None or nominal.condition is None:
+        raise InputError("point", "an analysis about a fixed-control equilibrium",
+                         "a point about a trim (trim.trim)")
+    _single_blade(point)
     params = tuple(parameters)
     res = point.result
-    initial = np.asarray(point.trim.variable_history[-1], float)
     d_eta = np.zeros((len(params), len(res.labels)), complex)
     for k, p in enumerate(params):
         h = relative_step * p.scale(rotor)
         sides = []
         for sign in (1.0, -1.0):
-            other = trimmed_stability(p.perturbed(rotor, sign * h), vehicle, ct_sigma,
-                                      advance_ratio, res.method, reference=res,
-                                      initial=initial, samples=point.system.n_samples)
+            other_rotor = p.perturbed(rotor, sign * h)
+            tr = trim(other_rotor, nominal.condition, nominal.target, nominal.models,
+                      neighbour=nominal)
+            other = analyse(other_rotor, tr, point.models, res.method, reference=res,
+                            samples=point.system.n_samples)
             sides.append(_nearest(other.result.exponents, res.exponents))
         d_eta[k] = (sides[0] - sides[1]) / (2 * h)
     n = len(res.labels)

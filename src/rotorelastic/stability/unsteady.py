@@ -1,4 +1,8 @@
-"""Periodic equilibrium and linearization with Leishman–Beddoes states (unsteady option).
+"""Linearization with Leishman–Beddoes states (unsteady option), and why its equilibrium
+is solved as it is.
+
+The periodic equilibrium itself is ``response.unsteady.unsteady_equilibrium``; this
+module linearizes about it.
 
 Periodic response (load-correction iteration). The coupled system of
 :mod:`rotorelastic.rotor.unsteady` — second-order modal equations and first-order
@@ -63,8 +67,8 @@ constant-coefficient analyses of :mod:`rotorelastic.stability.analysis` take it 
 Dynamic stall (``aero.stall`` set). The equilibrium and the trim are the same
 iterations: each load correction is the dynamic-stall loads of the current motion (the
 separated-flow states marched to their periodic solution for it) minus the quasi-steady
-ones, so :func:`unsteady_trim` (or :func:`dynamic_stall_trim`) trims with them,
-propulsive or wind tunnel. The linearization freezes the separated-flow states
+ones, so the trim with these loads (``trim.unsteady``) trims with them, propulsive
+or wind tunnel. The linearization freezes the separated-flow states
 (C_N', f'', alpha'', C_N^V, tau_v) at their periodic values along the equilibrium
 (``UnsteadyEquilibrium.stall``): the perturbation moves the attached-flow states and the
 section motion, and sees the equilibrium's Kirchhoff factor K_N(f''_0) on the
@@ -87,187 +91,23 @@ Numerical Analysis 49(4), 2011, 1715-1735.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
-
 import numpy as np
 from numpy.typing import NDArray
 
-from rotorelastic.aero import LeishmanBeddoes
-from rotorelastic.aero.dynamic_stall import StallConstants, StallHistory
-from rotorelastic.errors import InputError, SolutionError
-from rotorelastic.numerics import anderson
-from rotorelastic.response.blade import corrected_force
-from rotorelastic.response.timefe import (
-    PeriodicSolution,
-    TimeMesh,
-    discrete_residual,
-    newton_step,
-    periodic_response,
-)
-from rotorelastic.rotor import (
-    Controls,
-    Flight,
-    RotorModel,
-    expand,
-    hub_loads,
-    modal_force,
-    root_loads,
-)
+from rotorelastic.aero.dynamic_stall import StallHistory
+from rotorelastic.errors import InputError
+from rotorelastic.response.unsteady import UnsteadyEquilibrium, state_samples
+from rotorelastic.rotor import Controls, Flight, RotorModel
 from rotorelastic.rotor.unsteady import (
     UnsteadyAero,
     aero_state_count,
     aero_state_jacobians,
-    periodic_states,
-    stall_march,
     tangent_unsteady_jacobian,
     unsteady_loads,
 )
-from rotorelastic.stability.equilibrium import DEFAULT_MESH, Equilibrium, periodic_equilibrium
-from rotorelastic.stability.linearize import (
-    PeriodicLinearSystem,
-    system_from_matrices,
-    tangent_jacobian,
-)
-from rotorelastic.trim import (
-    LoadCorrection,
-    PropulsiveTrim,
-    TrimSettings,
-    TrimSolution,
-    WindTunnelTrim,
-)
-from rotorelastic.trim import trim as trim_rotor
-
-if TYPE_CHECKING:
-    from rotorelastic.stability.analysis import StabilityMethod, StabilityResult
+from rotorelastic.stability.linearize import PeriodicLinearSystem, system_from_matrices
 
 FloatArray = NDArray[np.float64]
-
-
-@dataclass(frozen=True)
-class UnsteadyEquilibrium:
-    """Periodic equilibrium of the structure with its aerodynamic states.
-
-    Attributes
-    ----------
-    controls, flight
-        As :class:`~rotorelastic.stability.equilibrium.Equilibrium`.
-    response : PeriodicSolution
-        Modal coordinates r0(psi); its ``residual_history`` holds the time-FE residual
-        (infinity norm) of the unsteady equations at each iterate, its
-        ``factorization`` the quasi-steady Jacobian the iteration stepped with.
-    psi : ndarray (N,)
-        Azimuths of the state grid (rad).
-    states : ndarray (N, ne, ng, 8)
-        Aerodynamic states x0(psi_k).
-    iterations : int
-        Load-correction iterations.
-    change_history : tuple of float
-        Max change of the nodal modal coordinates per iteration.
-    quasi_steady : Equilibrium
-        The quasi-steady equilibrium the iteration started from.
-    stall : StallHistory or None
-        Periodic separated-flow states on the grid, arrays (N, ne, ng) (dynamic-stall
-        option; its ``revolutions`` is the count of the last march).
-    """
-
-    controls: Controls
-    flight: Flight
-    response: PeriodicSolution
-    psi: FloatArray
-    states: FloatArray
-    iterations: int
-    change_history: tuple[float, ...]
-    quasi_steady: Equilibrium
-    stall: StallHistory | None = None
-
-
-def _trig(values: NDArray):
-    """Trigonometric interpolant of equally spaced periodic samples (N, n)."""
-    ns = values.shape[0]
-    coef = np.fft.rfft(values, axis=0) / ns
-    w = np.full(coef.shape[0], 2.0)
-    w[0] = 1.0
-    if ns % 2 == 0:
-        w[-1] = 1.0
-    coef = coef * w[:, None]
-    k = np.arange(coef.shape[0])
-
-    def f(psi: NDArray) -> NDArray:
-        phase = np.exp(1j * np.outer(np.asarray(psi, float), k))
-        return (phase @ coef).real
-
-    return f
-
-
-def _states_for(rotor, aero, controls, flight, psi, sol):
-    r, rd = sol.evaluate(psi)
-    stall = None if aero.stall is None else stall_march(aero)
-    ev = unsteady_loads(rotor, aero, controls, flight, psi, r, rd, periodic_states, stall=stall)
-    return ev.states, ev
-
-
-def unsteady_equilibrium(
-    rotor: RotorModel,
-    aero: UnsteadyAero,
-    controls: Controls,
-    flight: Flight,
-    mesh: TimeMesh = DEFAULT_MESH,
-    quasi_steady: Equilibrium | None = None,
-) -> UnsteadyEquilibrium:
-    """Periodic response with Leishman–Beddoes states at fixed controls.
-
-    Parameters
-    ----------
-    rotor : RotorModel
-        Its ``aero`` (quasi-steady) supplies the kinematics and the Newton Jacobian.
-    aero : UnsteadyAero
-    controls, flight
-        Operating condition (rad).
-    quasi_steady : Equilibrium, optional
-        The quasi-steady equilibrium at the same condition to start from.
-    """
-    if quasi_steady is None:
-        quasi_steady = periodic_equilibrium(rotor, controls, flight, mesh)
-    start = quasi_steady.response
-    same_mesh = start.mesh == mesh
-    x = np.array(start.nodal if same_mesh else start.evaluate(mesh.node_times())[0], float)
-    g_qs = modal_force(rotor, controls, flight)
-    factor = start.factorization if same_mesh else None
-    if factor is None:
-        # the Jacobian at the quasi-steady solution (converged: one Jacobian, no step)
-        factor = periodic_response(rotor.modal_mass, g_qs, mesh,
-                                   jacobian=tangent_jacobian(rotor, controls, flight),
-                                   initial=x, tol=1e-8, atol=1e-11,
-                                   final_jacobian=True).factorization
-    psi = np.arange(aero.grid) * 2 * np.pi / aero.grid
-    history: list[float] = []
-    residuals: list[float] = []
-    inputs: list[NDArray] = []
-    outputs: list[NDArray] = []
-    for it in range(1, aero.max_iterations + 1):
-        _, ev = _states_for(rotor, aero, controls, flight, psi,
-                            PeriodicSolution(mesh, x, True, 0))
-        g = corrected_force(g_qs, _trig(ev.residual - ev.quasi_steady_residual))
-
-        residual, _ = discrete_residual(rotor.modal_mass, g, mesh, x)
-        residuals.append(float(np.abs(residual).max()))
-        if not np.isfinite(residuals[-1]):
-            raise SolutionError("unsteady time-FE residual is not finite", tuple(history))
-        new = newton_step(rotor.modal_mass, g, mesh, x, factor, residual=residual)
-        change = float(np.abs(new - x).max())
-        history.append(change)
-        if change <= aero.tol * max(1.0, float(np.abs(new).max())):
-            sol = PeriodicSolution(mesh, new, True, it, tuple(residuals), factor)
-            states, final = _states_for(rotor, aero, controls, flight, psi, sol)
-            return UnsteadyEquilibrium(controls, flight, sol, psi, states, it, tuple(history),
-                                       quasi_steady, final.stall)
-        inputs.append(x.ravel())
-        outputs.append(new.ravel())
-        x = anderson(inputs[-aero.anderson - 1:],
-                      outputs[-aero.anderson - 1:]).reshape(new.shape)
-    raise SolutionError(f"unsteady load-correction iteration did not converge "
-                        f"(last change {history[-1]:.3g})", tuple(history))
 
 
 def unsteady_jacobian(rotor: RotorModel, aero: UnsteadyAero, controls: Controls,
@@ -344,18 +184,6 @@ def unsteady_first_order(mass, k, c, g_x, b_r, b_rd, poles,
     return a
 
 
-def state_samples(equilibrium: UnsteadyEquilibrium, samples: int):
-    """(indices into the state grid, psi, r, r', states) at ``samples`` equally spaced
-    azimuths of the equilibrium's state grid; ``samples`` must divide the grid."""
-    grid = equilibrium.psi.size
-    if samples < 2 or grid % samples:
-        raise InputError("samples", samples, f"a divisor of the state grid ({grid})")
-    sel = np.arange(samples) * (grid // samples)
-    psi = equilibrium.psi[sel]
-    r, rd = equilibrium.response.evaluate(psi)
-    return sel, psi, r, rd, np.asarray(equilibrium.states[sel], dtype=float)
-
-
 def linearize_unsteady(rotor: RotorModel, aero: UnsteadyAero,
                        equilibrium: UnsteadyEquilibrium,
                        samples: int = 72) -> PeriodicLinearSystem:
@@ -374,194 +202,9 @@ def linearize_unsteady(rotor: RotorModel, aero: UnsteadyAero,
     return system_from_matrices(rotor, psi, a)
 
 
-def _correction_values(rotor: RotorModel, aero: UnsteadyAero, controls: Controls,
-                       flight: Flight, response: PeriodicSolution) -> NDArray:
-    """LB - QS modal force at the ``aero.grid`` azimuths (ravelled), then the six hub
-    coefficient differences: the vector the unsteady trim iterates on."""
-    psi = np.arange(aero.grid) * 2 * np.pi / aero.grid
-    _, ev = _states_for(rotor, aero, controls, flight, psi, response)
-    r, rd = response.evaluate(psi)
-    state = expand(rotor, controls, psi, r, rd, axial_guess=ev.axial)
-    lb = hub_loads(rotor, root_loads(rotor, controls, flight, state, sections=ev.sections))
-    qs = hub_loads(rotor, root_loads(rotor, controls, flight, state))
-    return np.concatenate([(ev.residual - ev.quasi_steady_residual).ravel(),
-                           lb.coefficients - qs.coefficients])
-
-
-def _correction(values: NDArray, grid: int) -> LoadCorrection:
-    modal = values[:-6].reshape(grid, -1)
-    return LoadCorrection(_trig(modal), values[-6:].copy())
-
-
-def load_correction(rotor: RotorModel, aero: UnsteadyAero, controls: Controls, flight: Flight,
-                    response: PeriodicSolution) -> LoadCorrection:
-    """The Leishman–Beddoes loads of a response minus the quasi-steady ones.
-
-    With the exact periodic states of the motion on ``aero.grid`` azimuths: the modal
-    force difference g_LB - g_QS as a trigonometric interpolant of azimuth, and the
-    difference of the hub coefficients, both force summations at the same state so that
-    the inertial loads cancel and only the aerodynamic difference remains.
-    """
-    return _correction(_correction_values(rotor, aero, controls, flight, response), aero.grid)
-
-
-@dataclass(frozen=True, eq=False)
-class UnsteadyTrim:
-    """A trim with the Leishman–Beddoes loads (frozen result of :func:`unsteady_trim`).
-
-    Attributes
-    ----------
-    solution : TrimSolution
-        The trim whose blade response and hub loads carry the load correction of its own
-        response (the quasi-steady loads plus LB - QS).
-    quasi_steady : TrimSolution
-        The quasi-steady trim the iteration started from.
-    correction : LoadCorrection
-        The last correction.
-    iterations : int
-    change_history : tuple of float
-        Largest change of the trim variables per iteration (rad; C_T / C_W).
-    """
-
-    solution: TrimSolution
-    quasi_steady: TrimSolution
-    correction: LoadCorrection
-    iterations: int
-    change_history: tuple[float, ...]
-
-
-def unsteady_trim(
-    rotor: RotorModel,
-    aero: UnsteadyAero,
-    advance_ratio: float,
-    target: PropulsiveTrim | WindTunnelTrim,
-    settings: TrimSettings = TrimSettings(),  # noqa: B008 (frozen, immutable default)
-    initial: NDArray | None = None,
-    tol: float = 1e-6,
-    max_iterations: int = 30,
-) -> UnsteadyTrim:
-    """Trim with unsteady (Leishman–Beddoes) aerodynamics by load correction.
-
-    The quasi-steady trim, then trims with the correction (``load_correction``: LB minus
-    QS loads, on the blade's equations and on the hub loads) of the previous trim's
-    response held fixed (Anderson mixing of the corrections, depth ``aero.anderson``),
-    until the trim variables change by less than ``tol``. At the
-    fixed point the trimmed response satisfies the blade equations with the LB loads of
-    its own motion and the vehicle (or the balance) is in equilibrium with the LB hub
-    loads. The inflow is built with the thrust as before (Drees by default).
-
-    Raises
-    ------
-    SolutionError
-        If the iteration does not settle in ``max_iterations``; a ``TrimError`` of an
-        inner trim as it is.
-    """
-    qs = trim_rotor(rotor, advance_ratio, target, settings, initial=initial)
-    sol, history = qs, []
-    values = _correction_values(rotor, aero, qs.controls, qs.flight, qs.response.solution)
-    inputs: list[NDArray] = []
-    outputs: list[NDArray] = []
-    for it in range(1, max_iterations + 1):
-        correction = _correction(values, aero.grid)
-        new = trim_rotor(rotor, advance_ratio, target, settings,
-                         initial=sol.variable_history[-1], correction=correction,
-                         warm_start=sol)
-        change = float(np.abs(new.variable_history[-1] - sol.variable_history[-1]).max())
-        history.append(change)
-        sol = new
-        if change <= tol:
-            return UnsteadyTrim(sol, qs, correction, it, tuple(history))
-        # the correction of the new response; Anderson mixing of the correction vector
-        inputs.append(values)
-        outputs.append(_correction_values(rotor, aero, sol.controls, sol.flight,
-                                          sol.response.solution))
-        values = anderson(inputs[-aero.anderson - 1:], outputs[-aero.anderson - 1:])
-    raise SolutionError(f"unsteady trim did not settle (last change {history[-1]:.3g})",
-                        tuple(history))
-
-
-def unsteady_option(rotor: RotorModel) -> UnsteadyAero:
-    """The default unsteady option for a rotor: Leishman–Beddoes on the rotor's airfoil."""
-    return UnsteadyAero(LeishmanBeddoes(airfoil=getattr(rotor.aero, "airfoil", None)
-                                        or LeishmanBeddoes().airfoil))
-
-
-def dynamic_stall_option(rotor: RotorModel,
-                         constants: StallConstants | None = None) -> UnsteadyAero:
-    """The dynamic-stall option for a rotor: Leishman–Beddoes attached flow with the
-    separated-flow and dynamic-stall stages (``aero.dynamic_stall``) on the rotor's
-    airfoil, NACA 0012 constants (L-B 1989) unless given.
-
-    Raises
-    ------
-    InputError
-        ``unsteady.model.airfoil``: the rotor's airfoil does not stall (an analytic
-        airfoil's lift is linear), or changes along the span.
-    """
-    base = unsteady_option(rotor)
-    return UnsteadyAero(base.model, stall=StallConstants() if constants is None else constants)
-
-
-def dynamic_stall_trim(
-    rotor: RotorModel,
-    advance_ratio: float,
-    target: PropulsiveTrim | WindTunnelTrim,
-    settings: TrimSettings = TrimSettings(),  # noqa: B008 (frozen, immutable default)
-    aero: UnsteadyAero | None = None,
-    initial: NDArray | None = None,
-    tol: float = 1e-6,
-    max_iterations: int = 30,
-) -> UnsteadyTrim:
-    """Trim with Leishman–Beddoes dynamic stall: :func:`unsteady_trim` with
-    ``aero = dynamic_stall_option(rotor)`` unless an option with ``stall`` set is given.
-
-    The load correction of each response is the dynamic-stall loads minus the
-    quasi-steady ones, the separated-flow states marched to their periodic solution
-    for that response (``aero.dynamic_stall.periodic_stall``).
-    """
-    aero = dynamic_stall_option(rotor) if aero is None else aero
-    if aero.stall is None:
-        raise InputError("aero.stall", None, "an UnsteadyAero with stall constants")
-    return unsteady_trim(rotor, aero, advance_ratio, target, settings, initial=initial,
-                         tol=tol, max_iterations=max_iterations)
-
-
-def analyse_unsteady(rotor: RotorModel, aero: UnsteadyAero, equilibrium: Equilibrium,
-                     method: StabilityMethod | None = None,
-                     reference: StabilityResult | None = None, samples: int = 72):
-    """One unsteady stability point about a (quasi-steady trimmed) equilibrium's controls.
-
-    The blade response is re-solved with the aerodynamic states at the equilibrium's
-    controls and flight condition (the trim itself stays quasi-steady), then linearized
-    with the states and analysed (Floquet by default).
-
-    Returns
-    -------
-    (PeriodicLinearSystem, StabilityResult, UnsteadyEquilibrium)
-    """
-    from rotorelastic.stability.analysis import StabilityMethod, stability
-
-    ueq = unsteady_equilibrium(rotor, aero, equilibrium.controls, equilibrium.flight,
-                               quasi_steady=equilibrium)
-    system = linearize_unsteady(rotor, aero, ueq, samples=samples)
-    method = StabilityMethod.FLOQUET if method is None else method
-    if reference is not None and reference.vectors.shape[0] != system.size:
-        reference = None
-    return system, stability(system, method, reference=reference), ueq
-
-
 __all__ = [
-    "UnsteadyEquilibrium",
-    "UnsteadyTrim",
-    "analyse_unsteady",
-    "dynamic_stall_option",
-    "dynamic_stall_trim",
+    "STATE_SCALE",
     "linearize_unsteady",
-    "load_correction",
-    "state_samples",
-    "unsteady_equilibrium",
     "unsteady_first_order",
     "unsteady_jacobian",
-    "unsteady_option",
-    "unsteady_trim",
 ]

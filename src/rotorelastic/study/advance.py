@@ -7,21 +7,19 @@ previous trim and pairs its modes with the previous point's), and returns frozen
 :class:`StabilityPoint` records; :func:`points_dataset` turns them into an xarray
 Dataset with CF ``units`` and ``long_name`` on every variable.
 
-Trims: ``"propulsive"`` (the case's helicopter in level flight) or ``"wind-tunnel"``
-(``trim.WindTunnelTrim``: thrust and zero hub moments at a shaft tilt balancing the
-fuselage drag; the default with unsteady aerodynamics). With unsteady (Leishman–Beddoes)
-aerodynamics either trim carries the LB loads (``stability.unsteady.unsteady_trim``).
-
-The steady inflow of the trims is the case's ``flight.inflow`` (``inflow.SteadyInflow``:
-Drees by default) unless ``inflow`` names another.
+Every point is :func:`walk`'s: ``trim.trim`` at the condition, then
+``stability.analyse`` about it, both with the case's models (``config.build.case_models``)
+and target (``config.vehicle.case_target``): ``"propulsive"`` (the case's helicopter in
+level flight) or ``"wind-tunnel"`` (thrust and zero hub moments at a shaft tilt balancing
+the fuselage drag; the default with unsteady loads). The walk is the one loop over flight
+conditions: the sweep, the CLI, the sweep files and tailoring all go through it.
 """
 
 from __future__ import annotations
 
-import enum
 import logging
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -29,9 +27,9 @@ import numpy as np
 import xarray as xr
 
 from rotorelastic.config.schema import Case
-from rotorelastic.errors import InputError
+from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.inflow import PerturbationInflow, SteadyInflow
-from rotorelastic.inflow.dynamic import MAX_HARMONICS
+from rotorelastic.models import Aerodynamics, FlightCondition, Models, TrimKind, choice
 from rotorelastic.section import ShearModel
 from rotorelastic.stability.analysis import (
     StabilityMethod,
@@ -41,36 +39,6 @@ from rotorelastic.stability.analysis import (
 )
 
 LOG = logging.getLogger(__name__)
-
-
-class Aerodynamics(enum.Enum):
-    """Section aerodynamics of a stability point."""
-
-    QUASI_STEADY = "quasi-steady"
-    UNSTEADY = "unsteady"
-    DYNAMIC_STALL = "dynamic-stall"
-
-    @property
-    def has_states(self) -> bool:
-        """Leishman–Beddoes states (attached flow, or with dynamic stall)."""
-        return self is not Aerodynamics.QUASI_STEADY
-
-    def option(self, rotor):
-        """The rotor's ``UnsteadyAero`` of this choice (None for quasi-steady)."""
-        from rotorelastic.stability.unsteady import dynamic_stall_option, unsteady_option
-
-        if self is Aerodynamics.UNSTEADY:
-            return unsteady_option(rotor)
-        if self is Aerodynamics.DYNAMIC_STALL:
-            return dynamic_stall_option(rotor)
-        return None
-
-
-class TrimKind(enum.Enum):
-    """How the rotor is trimmed before its stability is analysed."""
-
-    PROPULSIVE = "propulsive"
-    WIND_TUNNEL = "wind-tunnel"
 
 
 @dataclass(frozen=True)
@@ -91,15 +59,18 @@ class StabilityPoint:
     cyclic_sine: float  # rad
     dynamic_inflow: PerturbationInflow = PerturbationInflow.NONE
 
+    trim_iterations: int = 0
+
     @classmethod
-    def of(cls, mu: float, ct_sigma: float, method: StabilityMethod, aero: Aerodynamics,
-           trim: TrimKind, result: StabilityResult, shaft_tilt: float, controls,
-           dynamic_inflow: PerturbationInflow = PerturbationInflow.NONE) -> StabilityPoint:
-        return cls(float(mu), float(ct_sigma), method, aero, trim, tuple(result.labels),
-                   tuple(float(d) for d in result.damping),
-                   tuple(float(f) for f in result.frequency), float(shaft_tilt),
+    def of(cls, condition: FlightCondition, method: StabilityMethod, models: Models,
+           trim: TrimKind, result: StabilityResult, solution) -> StabilityPoint:
+        """The record of a stability result about a trim (``trim.TrimSolution``)."""
+        controls = solution.controls
+        return cls(condition.advance_ratio, condition.ct_sigma, method, models.aero, trim,
+                   tuple(result.labels), tuple(float(d) for d in result.damping),
+                   tuple(float(f) for f in result.frequency), float(solution.shaft_tilt),
                    float(controls.collective), float(controls.cosine), float(controls.sine),
-                   dynamic_inflow)
+                   models.dynamic_inflow, int(solution.iterations))
 
     @property
     def lag_damping(self) -> float:
@@ -150,7 +121,7 @@ def advance_ratio_sweep(
     mu: Sequence[float],
     ct_sigma: Sequence[float],
     *,
-    aero: Aerodynamics | str = Aerodynamics.QUASI_STEADY,
+    aero: Aerodynamics | str | None = None,
     trim: TrimKind | str | None = None,
     method: StabilityMethod | str = StabilityMethod.FLOQUET,
     shear: ShearModel | None = None,
@@ -161,69 +132,93 @@ def advance_ratio_sweep(
 ) -> list[StabilityPoint]:
     """Stability points over ``ct_sigma`` x ``mu`` (mu fastest), modes tracked along mu.
 
-    ``trim`` defaults to propulsive with quasi-steady and wind-tunnel with unsteady
-    aerodynamics (unsteady: Leishman–Beddoes attached flow; dynamic-stall: with its separated
-    flow and stall states, on an airfoil table that stalls); ``inflow`` to the case's
-    ``flight.inflow``; ``dynamic_inflow`` (and the
-    Peters–He ``inflow_harmonics``) to the case's ``flight.dynamic_inflow``: with a model
-    the stability is that of the N blades coupled through its inflow states
-    (``stability.multiblade``, labels such as ``"lag 1 regressive"``); ``progress()`` is
+    The models are the case's (``config.build.case_models``: ``flight.inflow``,
+    ``flight.dynamic_inflow``, ``flight.inflow_harmonics``), each replaced where given:
+    ``aero`` (quasi-steady by default; unsteady: Leishman–Beddoes attached flow;
+    dynamic-stall: with its separated flow and stall states, on an airfoil table that
+    stalls), ``inflow``, ``dynamic_inflow`` (with a model the stability is that of the N
+    blades coupled through its inflow states, labels such as ``"lag 1 regressive"``) and
+    ``inflow_harmonics``. ``trim`` defaults to propulsive with quasi-steady and
+    wind-tunnel (at the drag-balance shaft tilt) with unsteady loads. ``progress()`` is
     called after each point.
-    """
-    from rotorelastic.config.build import perturbation_inflow, steady_inflow
 
-    steady = steady_inflow(case) if inflow is None else _choice(SteadyInflow, inflow, "inflow")
-    case_dynamic, case_harmonics = perturbation_inflow(case)
-    coupled = DynamicChoice(
-        case_dynamic if dynamic_inflow is None
-        else _choice(PerturbationInflow, dynamic_inflow, "dynamic-inflow"),
-        case_harmonics if inflow_harmonics is None else int(inflow_harmonics))
-    if not 0 <= coupled.harmonics <= MAX_HARMONICS:
-        raise InputError("--inflow-harmonics", coupled.harmonics,
-                         f"an integer between 0 and {MAX_HARMONICS}")
-    aero_model: Aerodynamics = _choice(Aerodynamics, aero, "aero")
-    aero = aero_model
-    method = _choice(StabilityMethod, method, "method")
-    trim = _choice(TrimKind, trim, "trim") if trim is not None else (
-        TrimKind.WIND_TUNNEL if aero.has_states else TrimKind.PROPULSIVE)
+    Raises
+    ------
+    InputError
+        A choice that is not one of its values, a case without rotor (or, propulsive,
+        without vehicle).
+    SolutionError
+        The first point whose trim or stability fails (a ``TrimError`` for a trim).
+    """
+    from rotorelastic.config.build import case_models
+    from rotorelastic.config.vehicle import case_target
+
+    models = case_models(case, aero=aero, inflow=inflow, dynamic_inflow=dynamic_inflow,
+                         harmonics=inflow_harmonics)
+    method = choice(StabilityMethod, method, "--method")
+    kind = choice(TrimKind, trim, "--trim") if trim is not None else (
+        TrimKind.WIND_TUNNEL if models.aero.has_states else TrimKind.PROPULSIVE)
     if case.rotor is None:
         raise InputError("rotor", "(missing)", "the case needs a rotor (or preset: model_rotor)")
-    if steady is SteadyInflow.PETERS_HE and aero.has_states:
-        raise InputError("--inflow", steady.value,
-                         "drees, uniform or pitt-peters with --aero unsteady or dynamic-stall "
-                         "(the Peters–He trim iterates quasi-steady trims)")
-    tick = progress or (lambda: None)
-    if trim is TrimKind.PROPULSIVE:
-        return _propulsive(case, mu, ct_sigma, shear, method, tick, steady, aero_model, coupled)
-    return _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick, steady, coupled)
+    target = case_target(case, kind)
+    rotor = stability_rotor(case, shear)
+    conditions = [FlightCondition(float(m), float(c)) for c in ct_sigma for m in mu]
+    points = []
+    for step in walk(rotor, conditions, target, models, method, restart_at_thrust=True):
+        if step.error is not None:
+            raise step.error
+        assert step.point is not None
+        points.append(step.point)
+        if progress is not None:
+            progress()
+    return points
 
 
-@dataclass(frozen=True)
-class DynamicChoice:
-    """The stability's inflow: a :class:`PerturbationInflow` and its Peters–He harmonics."""
+@dataclass(frozen=True, eq=False)
+class Step:
+    """One condition of :func:`walk`: its stability point, or the error that stopped it."""
 
-    choice: PerturbationInflow = PerturbationInflow.NONE
-    harmonics: int = 1
+    condition: FlightCondition
+    point: StabilityPoint | None
+    analysis: Any = None  # the stability.TrimmedStability of the point
+    error: SolutionError | None = None
 
-    def analyse(self, rotor, equilibrium, method: StabilityMethod,
-                reference: StabilityResult | None, aero=None):
-        """The modes about an equilibrium: single blade, or the coupled multiblade system;
-        with an ``UnsteadyAero`` the equilibrium is re-solved with its states first
-        (``stability.unsteady.analyse_unsteady``)."""
-        from rotorelastic.stability.equilibrium import analyse
-        from rotorelastic.stability.multiblade import dynamic_inflow_stability
-        from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_equilibrium
 
-        model = self.choice.model()
-        if model is None:
-            if aero is None:
-                return analyse(rotor, equilibrium, method, reference)[1]
-            return analyse_unsteady(rotor, aero, equilibrium, method, reference)[1]
-        if aero is not None:
-            equilibrium = unsteady_equilibrium(rotor, aero, equilibrium.controls,
-                                               equilibrium.flight, quasi_steady=equilibrium)
-        return dynamic_inflow_stability(rotor, equilibrium, model, method,
-                                        harmonics=self.harmonics, aero=aero).result
+def walk(rotor, conditions: Sequence[FlightCondition], target, models: Models,
+         method: StabilityMethod = StabilityMethod.FLOQUET, *,
+         restart_at_thrust: bool = False) -> Iterator[Step]:
+    """Trim and analyse the rotor at each condition in turn: the package's one loop over
+    flight conditions.
+
+    Each trim starts from the last converged one (``trim.trim(..., neighbour=)``) and
+    each analysis pairs its modes with the last point's (``reference``), so that the modes
+    are tracked along the walk; ``restart_at_thrust`` starts afresh where C_T/sigma
+    changes (a sweep's thrust rows). A condition whose trim or analysis fails yields its
+    error and the walk goes on from the last converged point.
+    """
+    from rotorelastic.stability import analyse
+    from rotorelastic.trim import trim
+
+    previous, reference = None, None
+    last_thrust = None
+    for condition in conditions:
+        if restart_at_thrust and condition.ct_sigma != last_thrust:
+            previous, reference = None, None
+        last_thrust = condition.ct_sigma
+        start = time.perf_counter()
+        try:
+            solution = trim(rotor, condition, target, models, neighbour=previous)
+            analysis = analyse(rotor, solution, models, method, reference=reference)
+        except SolutionError as exc:
+            LOG.info("mu = %.3f, C_T/sigma = %.3f: failed (%s)", condition.advance_ratio,
+                     condition.ct_sigma, exc)
+            yield Step(condition, None, error=exc)
+            continue
+        previous, reference = solution, analysis.result
+        point = StabilityPoint.of(condition, method, models, target.kind, analysis.result,
+                                  solution)
+        _done(point, start)
+        yield Step(condition, point, analysis)
 
 
 def stability_point(
@@ -231,7 +226,7 @@ def stability_point(
     mu: float,
     ct_sigma: float | None = None,
     *,
-    aero: Aerodynamics | str = Aerodynamics.QUASI_STEADY,
+    aero: Aerodynamics | str | None = None,
     trim: TrimKind | str | None = None,
     method: StabilityMethod | str = StabilityMethod.FLOQUET,
     shear: ShearModel | None = None,
@@ -242,9 +237,9 @@ def stability_point(
     """The modes of the case's rotor at one flight condition: trim, then stability.
 
     The one entry point from a case to a stability result (``.to_xarray()`` for a
-    Dataset); ``ct_sigma`` defaults to the case's flight condition, ``trim`` as in
-    :func:`advance_ratio_sweep`. For a rotor already built, see
-    ``stability.trimmed_stability``.
+    Dataset); ``ct_sigma`` defaults to the case's flight condition, the rest as in
+    :func:`advance_ratio_sweep`. For a rotor already built: ``trim.trim`` and
+    ``stability.analyse``.
     """
     if ct_sigma is None:
         if case.flight is None:
@@ -255,172 +250,18 @@ def stability_point(
                                inflow_harmonics=inflow_harmonics)[0]
 
 
-def _choice(kind, value, name: str):
-    if isinstance(value, kind):
-        return value
-    try:
-        return kind(value)
-    except ValueError:
-        allowed = ", ".join(k.value for k in kind)
-        raise InputError(f"--{name}", value, f"must be one of {allowed}") from None
+def stability_rotor(case, shear: ShearModel | None = None):
+    """The case's rotor as every analysis takes it: ``config.build_rotor_model`` with the
+    default basis (3 flap, 2 lag and 2 torsion modes and one more: with the axial DOF
+    condensed, the default, the lowest remaining non-axial mode, the third lag mode of
+    the model rotor; with ``rotor.axial: modal`` the lowest axial (extension) mode
+    instead, the seed's set, since the modes' own axial components carry only the
+    linearized foreshortening and the extension mode is the basis' one freedom to relax
+    the tension), quasi-steady aerodynamics, tip Mach number from the rotor speed at sea
+    level."""
+    from rotorelastic.config import build_rotor_model
 
-
-def _settings(steady: SteadyInflow):
-    from rotorelastic.trim import TrimSettings
-
-    return TrimSettings(inflow=steady.model())
-
-
-def _wind_tunnel(case, mu, ct_sigma, aero, shear, method, tick,
-                 steady: SteadyInflow = SteadyInflow.DREES,
-                 coupled: DynamicChoice = DynamicChoice()) -> list[StabilityPoint]:
-    from rotorelastic.stability.equilibrium import drag_shaft_tilt
-    from rotorelastic.stability.trimmed import trimmed_equilibrium
-    from rotorelastic.stability.unsteady import unsteady_trim
-    from rotorelastic.study.analyses import stability_rotor
-    from rotorelastic.trim import WindTunnelTrim
-    from rotorelastic.trim.finite_state import trim_with_inflow
-
-    rotor = stability_rotor(case, shear)
-    drag = case.vehicle.flat_plate_area if case.vehicle is not None else 0.0
-    points = []
-    for cts in ct_sigma:
-        initial, reference = None, None
-        for m in mu:
-            start = time.perf_counter()
-            tilt = drag_shaft_tilt(float(m), float(cts) * rotor.solidity, drag)
-            target = WindTunnelTrim(float(cts), tilt)
-            if aero.has_states:  # trimmed with the LB loads (load correction)
-                lb = aero.option(rotor)
-                solution = unsteady_trim(rotor, lb, float(m), target, _settings(steady),
-                                         initial=initial).solution
-                eq = trimmed_equilibrium(solution)
-                res = coupled.analyse(rotor, eq, method, reference, aero=lb)
-            else:
-                solution = trim_with_inflow(rotor, float(m), target, steady,
-                                            harmonics=coupled.harmonics, initial=initial)
-                eq = trimmed_equilibrium(solution)
-                res = coupled.analyse(rotor, eq, method, reference)
-            initial, reference = solution.variable_history[-1], res
-            points.append(StabilityPoint.of(m, cts, method, aero, TrimKind.WIND_TUNNEL, res,
-                                            tilt, eq.controls, coupled.choice))
-            _done(points[-1], start)
-            tick()
-    return points
-
-
-def _propulsive(case, mu, ct_sigma, shear, method, tick,
-                steady: SteadyInflow = SteadyInflow.DREES,
-                aero: Aerodynamics = Aerodynamics.QUASI_STEADY,
-                coupled: DynamicChoice = DynamicChoice()) -> list[StabilityPoint]:
-    from rotorelastic.config.vehicle import build_vehicle
-    from rotorelastic.stability.trimmed import trimmed_stability
-    from rotorelastic.study.analyses import stability_rotor
-
-    if aero.has_states:
-        return _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady, aero,
-                                    coupled)
-    if coupled.choice is not PerturbationInflow.NONE or steady is SteadyInflow.PETERS_HE:
-        return _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady, coupled)
-
-    if case.vehicle is None:
-        raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
-    rotor = stability_rotor(case, shear)
-    vehicle = build_vehicle(case)
-    points = []
-    for cts in ct_sigma:
-        reference, initial = None, None
-        for m in mu:
-            start = time.perf_counter()
-            point = trimmed_stability(rotor, vehicle, float(cts), float(m), method,
-                                      _settings(steady), reference=reference, initial=initial)
-            res, tr = point.result, point.trim
-            reference = res
-            initial = tr.variable_history[-1] if len(tr.variable_history) else None
-            points.append(StabilityPoint.of(m, cts, method, Aerodynamics.QUASI_STEADY,
-                                            TrimKind.PROPULSIVE, res, tr.shaft_tilt,
-                                            tr.controls))
-            _done(points[-1], start)
-            tick()
-    return points
-
-
-def _propulsive_coupled(case, mu, ct_sigma, shear, method, tick, steady: SteadyInflow,
-                        coupled: DynamicChoice) -> list[StabilityPoint]:
-    """Propulsive trim (any steady inflow, Peters–He's by its iteration of trims), then
-    the stability about it (multiblade with dynamic inflow); in hover a thrust trim at
-    zero tilt."""
-    from rotorelastic.config.vehicle import build_vehicle
-    from rotorelastic.stability.trimmed import trimmed_equilibrium
-    from rotorelastic.study.analyses import stability_rotor
-    from rotorelastic.trim.finite_state import trim_with_inflow
-
-    if case.vehicle is None:
-        raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
-    rotor = stability_rotor(case, shear)
-    vehicle = build_vehicle(case)
-    points = []
-    for cts in ct_sigma:
-        initial: np.ndarray | None = None
-        reference: StabilityResult | None = None
-        for m in mu:
-            start = time.perf_counter()
-            target, guess = _free_flight(vehicle, float(m), float(cts), initial)
-            tr = trim_with_inflow(rotor, float(m), target, steady, harmonics=coupled.harmonics,
-                                  initial=guess)
-            res = coupled.analyse(rotor, trimmed_equilibrium(tr), method, reference)
-            initial = tr.variable_history[-1] if len(tr.variable_history) else None
-            reference = res
-            points.append(StabilityPoint.of(m, cts, method, Aerodynamics.QUASI_STEADY,
-                                            TrimKind.PROPULSIVE, res, tr.shaft_tilt,
-                                            tr.controls, coupled.choice))
-            _done(points[-1], start)
-            tick()
-    return points
-
-
-def _propulsive_unsteady(case, mu, ct_sigma, shear, method, tick, steady: SteadyInflow,
-                         aero: Aerodynamics, coupled: DynamicChoice) -> list[StabilityPoint]:
-    """Propulsive trim with the Leishman–Beddoes loads (load correction; with dynamic
-    stall's if chosen), then the unsteady stability point about it; in hover a thrust
-    trim at zero tilt."""
-    from rotorelastic.config.vehicle import build_vehicle
-    from rotorelastic.stability.trimmed import trimmed_equilibrium
-    from rotorelastic.stability.unsteady import unsteady_trim
-    from rotorelastic.study.analyses import stability_rotor
-
-    if case.vehicle is None:
-        raise InputError("vehicle", "(missing)", "--trim propulsive needs the case's vehicle")
-    rotor = stability_rotor(case, shear)
-    vehicle = build_vehicle(case)
-    lb = aero.option(rotor)
-    points = []
-    for cts in ct_sigma:
-        reference, initial = None, None
-        for m in mu:
-            start = time.perf_counter()
-            target, guess = _free_flight(vehicle, float(m), float(cts), initial)
-            ut = unsteady_trim(rotor, lb, float(m), target, _settings(steady), initial=guess)
-            tr = ut.solution
-            res = coupled.analyse(rotor, trimmed_equilibrium(tr), method, reference, aero=lb)
-            reference, initial = res, tr.variable_history[-1]
-            points.append(StabilityPoint.of(m, cts, method, aero, TrimKind.PROPULSIVE, res,
-                                            tr.shaft_tilt, tr.controls, coupled.choice))
-            _done(points[-1], start)
-            tick()
-    return points
-
-
-def _free_flight(vehicle, mu: float, ct_sigma: float, initial: np.ndarray | None):
-    """The propulsive target (in hover a thrust trim at zero tilt, the hover limit) and
-    the previous point's trim variables where they fit its layout."""
-    from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO
-    from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
-
-    hover = mu < HOVER_ADVANCE_RATIO
-    target = WindTunnelTrim(ct_sigma, 0.0) if hover else PropulsiveTrim(vehicle, ct_sigma)
-    size = 3 if hover else 7
-    return target, (initial if initial is not None and len(initial) == size else None)
+    return build_rotor_model(case, shear)
 
 
 def _done(point: StabilityPoint, start: float) -> None:

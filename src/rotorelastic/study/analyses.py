@@ -18,29 +18,18 @@ from typing import Any
 
 from rotorelastic.config import (
     build_blade,
-    build_rotor_model,
     from_unit,
     load_case_data,
     override,
     read_case_data,
 )
-from rotorelastic.config.build import perturbation_inflow, steady_inflow
-from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
-from rotorelastic.inflow import PerturbationInflow, SteadyInflow
+from rotorelastic.inflow import PerturbationInflow
 from rotorelastic.modes import rotating_modes
 from rotorelastic.section import ShearModel
 from rotorelastic.stability.analysis import StabilityMethod
-from rotorelastic.stability.equilibrium import analyse
-from rotorelastic.stability.multiblade import dynamic_inflow_stability
-from rotorelastic.stability.trimmed import (
-    HOVER_ADVANCE_RATIO,
-    trimmed_equilibrium,
-    trimmed_stability,
-)
+from rotorelastic.study.advance import stability_point as case_point
 from rotorelastic.study.design import fundamental_frequencies
-from rotorelastic.trim import PropulsiveTrim, TrimSettings, WindTunnelTrim
-from rotorelastic.trim.finite_state import trim_with_inflow
 
 
 def _case(params: Mapping[str, Any], allowed: set[str]):
@@ -134,18 +123,6 @@ def modes_point(params: Mapping[str, Any]) -> dict[str, float]:
     return out
 
 
-def stability_rotor(case, shear: ShearModel | None = None):
-    """The case's rotor as every analysis takes it: ``config.build_rotor_model`` with the
-    default basis (3 flap, 2 lag and 2 torsion modes and one more: with the axial DOF
-    condensed, the default, the lowest remaining non-axial mode, the third lag mode of
-    the model rotor; with ``rotor.axial: modal`` the lowest axial (extension) mode
-    instead, the seed's set, since the modes' own axial components carry only the
-    linearized foreshortening and the extension mode is the basis' one freedom to relax
-    the tension), quasi-steady aerodynamics, tip Mach number from the rotor speed at sea
-    level."""
-    return build_rotor_model(case, shear)
-
-
 def _key(label: str) -> str:
     return label.replace(" ", "_")
 
@@ -175,32 +152,17 @@ def stability_point(params: Mapping[str, Any]) -> dict[str, Any]:
         method = StabilityMethod(params.get("method", "floquet"))
     except ValueError:
         raise InputError("method", params["method"], "floquet or constant") from None
-    rotor = stability_rotor(case, _shear(params, case))
-    choice, harmonics = perturbation_inflow(case)
-    steady = steady_inflow(case)
-    if steady is SteadyInflow.PETERS_HE:  # an iteration of trims (trim.finite_state)
-        mu = float(params["mu"])
-        target = (WindTunnelTrim(float(ct_sigma), 0.0) if mu < HOVER_ADVANCE_RATIO
-                  else PropulsiveTrim(build_vehicle(case), float(ct_sigma)))
-        tr = trim_with_inflow(rotor, mu, target, steady,
-                              harmonics=int(params.get("inflow_harmonics", harmonics)))
-        eq = trimmed_equilibrium(tr)
-        res = analyse(rotor, eq, method)[1]
-    else:
-        point = trimmed_stability(rotor, build_vehicle(case), float(ct_sigma),
-                                  float(params["mu"]), method,
-                                  TrimSettings(inflow=steady.model()))
-        res, tr, eq = point.result, point.trim, point.equilibrium
-    try:
-        choice = PerturbationInflow(params.get("dynamic_inflow", choice.value))
-    except ValueError:
-        raise InputError("dynamic_inflow", params["dynamic_inflow"],
-                         "none, pitt-peters or peters-he") from None
-    model = choice.model()
-    if model is not None:
-        res = dynamic_inflow_stability(
-            rotor, eq, model, method,
-            harmonics=int(params.get("inflow_harmonics", harmonics))).result
+    dynamic = params.get("dynamic_inflow")
+    if dynamic is not None:
+        try:
+            PerturbationInflow(dynamic)
+        except ValueError:
+            raise InputError("dynamic_inflow", dynamic,
+                             "none, pitt-peters or peters-he") from None
+    res = case_point(case, float(params["mu"]), float(ct_sigma), method=method,
+                     shear=_shear(params, case), dynamic_inflow=dynamic,
+                     inflow_harmonics=(None if "inflow_harmonics" not in params
+                                       else int(params["inflow_harmonics"])))
     out: dict[str, Any] = {
         "lag_damping_per_rev": res.lag_damping,
         "lag_frequency_per_rev": res.lag_frequency,
@@ -209,11 +171,11 @@ def stability_point(params: Mapping[str, Any]) -> dict[str, Any]:
         out.setdefault(f"{_key(label)}_damping_per_rev", float(d))
         out.setdefault(f"{_key(label)}_frequency_per_rev", float(f))
     out.update({
-        "collective_deg": math.degrees(tr.controls.collective),
-        "cyclic_cosine_deg": math.degrees(tr.controls.cosine),
-        "cyclic_sine_deg": math.degrees(tr.controls.sine),
-        "shaft_tilt_deg": math.degrees(tr.shaft_tilt),
-        "trim_iterations": tr.iterations,
+        "collective_deg": math.degrees(res.collective),
+        "cyclic_cosine_deg": math.degrees(res.cyclic_cosine),
+        "cyclic_sine_deg": math.degrees(res.cyclic_sine),
+        "shaft_tilt_deg": math.degrees(res.shaft_tilt),
+        "trim_iterations": res.trim_iterations,
     })
     return out
 

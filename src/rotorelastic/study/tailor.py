@@ -12,10 +12,11 @@ theta_s = +30, B at -30, C at theta_tb = +30, D at -30).
 (circumferentially uniform, extension-twist: Antisymmetric A at (30, 30), B at (-30, -30)).
 
 The objective is the smallest lag damping over a set of advance ratios, each about the
-propulsively trimmed equilibrium (:func:`rotorelastic.stability.trimmed.trimmed_stability`),
-maximized by COBYLA (derivative-free; each evaluation is a few trims) subject to the
-rotating fundamental torsion frequency >= a minimum (4.5 /rev by default). A ply at
-theta + 180 deg is the same ply, so the search is unbounded and each angle is wrapped into
+propulsively trimmed equilibrium (``study.advance.walk``: ``trim.trim`` and
+``stability.analyse`` with the case's models), maximized by COBYLA (derivative-free;
+each evaluation is a few trims) subject to the rotating fundamental torsion frequency
+>= a minimum (4.5 /rev by default). A ply at theta + 180 deg is the same ply, so the
+search is unbounded and each angle is wrapped into
 [-90, 90) (:func:`wrap_deg`) before the design is built. The angles are those of
 ``config/data/layups.yaml``: on the top and bottom walls from x toward the leading edge, on
 the side walls from x toward up.
@@ -32,13 +33,14 @@ import numpy as np
 from scipy.optimize import minimize
 
 from rotorelastic.config import build_blade, preset_layups
+from rotorelastic.config.build import case_models
 from rotorelastic.config.schema import WallsSpec
-from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.config.vehicle import case_target
 from rotorelastic.errors import InputError, SolutionError
+from rotorelastic.models import FlightCondition, TrimKind
 from rotorelastic.modes import rotating_modes
 from rotorelastic.section import ShearModel
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.study.advance import stability_rotor, walk
 from rotorelastic.study.design import fundamental_frequencies
 
 
@@ -150,18 +152,11 @@ def evaluate(case, side_deg: float, top_bottom_deg: float, advance_ratios: Seque
         return Design(float(side_deg), float(top_bottom_deg), (math.nan,) * len(advance_ratios),
                       float(freq["torsion"]), float(freq["lag"]))
     rotor = stability_rotor(c, shear)
-    vehicle = build_vehicle(c)
     cts = float(ct_sigma if ct_sigma is not None else c.flight.ct_sigma)
-    damping, ref, start = [], None, None
-    for mu in advance_ratios:
-        try:
-            point = trimmed_stability(rotor, vehicle, cts, float(mu), reference=ref,
-                                      initial=start)
-        except SolutionError:
-            damping.append(math.nan)
-            continue
-        damping.append(point.lag_damping)
-        ref, start = point.result, point.trim.variable_history[-1]
+    conditions = [FlightCondition(float(mu), cts) for mu in advance_ratios]
+    damping = [math.nan if step.point is None else step.point.lag_damping
+               for step in walk(rotor, conditions, case_target(c, TrimKind.PROPULSIVE),
+                                case_models(c))]
     return Design(float(side_deg), float(top_bottom_deg), tuple(damping),
                   float(freq["torsion"]), float(freq["lag"]))
 

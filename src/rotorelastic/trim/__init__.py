@@ -2,24 +2,33 @@
 
 Public API::
 
-    trim(rotor, mu, PropulsiveTrim(vehicle, ct_sigma) | WindTunnelTrim(ct_sigma, ...),
-         TrimSettings(...)) -> TrimSolution
+    trim(rotor, FlightCondition(mu, ct_sigma),
+         PropulsiveTrim(vehicle) | WindTunnelTrim(shaft_tilt, ...) | DragBalanceTrim(f),
+         Models(...), TrimSettings(...)) -> TrimSolution
     Vehicle(...), vehicle_balance(...), tail_rotor(...)
     trim_dataset(solution) -> xarray.Dataset
+
+The one trim: every model choice (``rotorelastic.models.Models``: Leishman–Beddoes loads,
+the steady Peters–He inflow) and the hover rule are inside it.
 """
 
+from rotorelastic.models import FlightCondition, Models, TrimKind
+from rotorelastic.trim.api import (
+    DragBalanceTrim,
+    PropulsiveTrim,
+    TrimTarget,
+    WindTunnelTrim,
+    drag_shaft_tilt,
+    trim,
+)
 from rotorelastic.trim.results import trim_dataset
 from rotorelastic.trim.solver import (
     MAX_ADVANCE_RATIO,
-    LoadCorrection,
-    PropulsiveTrim,
+    OuterIteration,
     TrimError,
     TrimFailure,
-    TrimKind,
     TrimSettings,
     TrimSolution,
-    WindTunnelTrim,
-    trim,
 )
 from rotorelastic.trim.vehicle import (
     TailRotorState,
@@ -32,7 +41,10 @@ from rotorelastic.trim.vehicle import (
 
 __all__ = [
     "MAX_ADVANCE_RATIO",
-    "LoadCorrection",
+    "DragBalanceTrim",
+    "FlightCondition",
+    "Models",
+    "OuterIteration",
     "PropulsiveTrim",
     "TailRotorState",
     "TrimError",
@@ -40,10 +52,12 @@ __all__ = [
     "TrimKind",
     "TrimSettings",
     "TrimSolution",
+    "TrimTarget",
     "Vehicle",
     "VehicleLoads",
     "WindTunnelTrim",
     "body_axes",
+    "drag_shaft_tilt",
     "tail_rotor",
     "trim",
     "trim_dataset",

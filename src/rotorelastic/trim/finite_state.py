@@ -16,7 +16,7 @@ response, their steady states with the nonlinear mass flow
 (``inflow.dynamic.peters_he_steady_state``), until the states repeat. At the fixed point
 the trim and the inflow are consistent; the states are Anderson-mixed.
 
-The start is a trim with the given settings' inflow (Drees by default).
+The start is a trim with another steady inflow (Drees by default).
 """
 
 from __future__ import annotations
@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from rotorelastic.errors import InputError, SolutionError
-from rotorelastic.inflow import Drees, SteadyInflow
+from rotorelastic.inflow import Drees, PittPetersSteady
 from rotorelastic.inflow.dynamic import (
     PetersHeDistribution,
     PetersHeInflow,
@@ -41,8 +41,14 @@ from rotorelastic.inflow.dynamic import (
 from rotorelastic.numerics import anderson
 from rotorelastic.rotor import RotorModel, aero_loads, expand
 from rotorelastic.rotor.inflow import normal_force
-from rotorelastic.trim.solver import PropulsiveTrim, TrimSettings, TrimSolution, WindTunnelTrim
-from rotorelastic.trim.solver import trim as trim_rotor
+from rotorelastic.trim.solver import (
+    OuterIteration,
+    SteadyModel,
+    Target,
+    TrimSettings,
+    TrimSolution,
+    newton_trim,
+)
 
 FloatArray = NDArray[np.float64]
 
@@ -50,7 +56,7 @@ FloatArray = NDArray[np.float64]
 @dataclass(frozen=True)
 class PrescribedInflow:
     """A steady induced inflow held fixed through a trim; the freestream mu tan(alpha_s)
-    follows the trim's shaft tilt (the ``distribution`` of ``TrimSettings.inflow``)."""
+    follows the trim's shaft tilt (a steady inflow model of ``trim.solver.newton_trim``)."""
 
     inflow: PetersHeInflow
 
@@ -81,52 +87,39 @@ def generalized_loads(rotor: RotorModel, solution: TrimSolution, states: PetersH
     return tc, ts
 
 
-@dataclass(frozen=True, eq=False)
-class FiniteStateTrim:
-    """A trim with the steady Peters–He inflow of its own loads.
-
-    Attributes
-    ----------
-    solution : TrimSolution
-        The last trim (at the converged inflow).
-    inflow : PetersHeInflow
-        The steady states.
-    iterations : int
-        Trims at prescribed inflow (after the starting trim).
-    change_history : tuple of float
-        Largest change of a state per iteration (-).
-    """
-
-    solution: TrimSolution
-    inflow: PetersHeInflow
-    iterations: int
-    change_history: tuple[float, ...]
-
-
 def peters_he_trim(
     rotor: RotorModel,
     advance_ratio: float,
-    target: PropulsiveTrim | WindTunnelTrim,
+    target: Target,
     settings: TrimSettings = TrimSettings(),  # noqa: B008 (frozen, immutable default)
+    start: SteadyModel | None = None,
     harmonics: int = 4,
     max_radial: int | None = None,
     tol: float = 1e-8,
     max_iterations: int = 30,
     initial: NDArray | None = None,
-) -> FiniteStateTrim:
+) -> TrimSolution:
     """Trim with the steady Peters–He inflow of the trimmed loads (see the module).
 
     Parameters
     ----------
     rotor, advance_ratio, target, settings
-        As ``trim.trim``; ``settings.inflow`` gives the starting trim (Drees, uniform or
-        Pitt–Peters).
+        As ``trim.solver.newton_trim``.
+    start : Drees, UniformMomentum or PittPetersSteady
+        The inflow of the starting trim (Drees if None).
     harmonics, max_radial : int
         The Peters–He states (``inflow.dynamic.peters_he_states``).
     tol : float
         On the largest change of a state, relative to the mean induced inflow.
     initial : ndarray, optional
-        Trim variables to start the first trim from (``settings.inflow``'s layout).
+        Trim variables to start the first trim from (``start``'s layout).
+
+    Returns
+    -------
+    TrimSolution
+        The last trim (at the converged inflow); its ``outer`` holds the steady states,
+        the trims at prescribed inflow after the start and the change of the states per
+        iteration.
 
     Raises
     ------
@@ -136,13 +129,14 @@ def peters_he_trim(
         If the iteration does not settle in ``max_iterations``.
     """
     states = peters_he_states(harmonics, max_radial)
-    if isinstance(settings.inflow, PrescribedInflow):
-        raise InputError("settings.inflow", "PrescribedInflow", "the starting inflow model")
+    start = Drees() if start is None else start
+    if isinstance(start, PrescribedInflow):
+        raise InputError("start", "PrescribedInflow", "the starting inflow model")
     mu = float(advance_ratio)
-    solution = trim_rotor(rotor, mu, target, settings, initial=initial)
-    held = replace(settings, inflow=Drees())  # the trim variables without moment unknowns
+    first = newton_trim(rotor, mu, target, settings, start, initial=initial)
+    solution = first
     # start the held-inflow trims where the first one ended (same layout without moments)
-    size = len(solution.variable_history[-1]) - (2 if settings.inflow.uses_moments else 0)
+    size = len(solution.variable_history[-1]) - (2 if isinstance(start, PittPetersSteady) else 0)
     initial = np.asarray(solution.variable_history[-1][:size], dtype=float)
     x = None
     inputs: list[FloatArray] = []
@@ -157,45 +151,25 @@ def peters_he_trim(
             change = float(np.abs(new - x).max())
             history.append(change)
             if change <= tol * abs(float(inflow.cosine[0])):
-                return FiniteStateTrim(solution, inflow, it - 1, tuple(history))
+                outer = OuterIteration("peters-he", it - 1, tuple(history), first,
+                                       inflow=inflow)
+                return replace(solution, outer=outer)
             inputs.append(x)
             outputs.append(new)
             new = anderson(inputs[-4:], outputs[-4:])
         x = new
         nc = len(states.cosine)
-        held_inflow = PetersHeInflow(states, x[:nc], x[nc:], inflow.flow)
-        prescribed = replace(held, inflow=cast(Drees, PrescribedInflow(held_inflow)))
-        solution = trim_rotor(rotor, mu, target, prescribed, initial=initial,
-                              warm_start=solution)
+        held = PrescribedInflow(PetersHeInflow(states, x[:nc], x[nc:], inflow.flow))
+        solution = newton_trim(rotor, mu, target, settings, cast(Drees, held),
+                               initial=initial, warm_start=solution)
         initial = solution.variable_history[-1]
     raise SolutionError(f"Peters–He trim did not settle in {max_iterations} trims "
                         f"(last change {history[-1]:.3g})" if history else
                         "Peters–He trim did not settle", tuple(history))
 
 
-def trim_with_inflow(
-    rotor: RotorModel,
-    advance_ratio: float,
-    target: PropulsiveTrim | WindTunnelTrim,
-    steady: SteadyInflow,
-    settings: TrimSettings = TrimSettings(),  # noqa: B008 (frozen, immutable default)
-    harmonics: int = 4,
-    initial: NDArray | None = None,
-) -> TrimSolution:
-    """The trim with a steady inflow choice: ``trim.trim`` with its model, or
-    :func:`peters_he_trim` (``harmonics``; started from Drees) for Peters–He."""
-    if steady is SteadyInflow.PETERS_HE:
-        start = replace(settings, inflow=Drees())
-        return peters_he_trim(rotor, advance_ratio, target, start, harmonics,
-                              initial=initial).solution
-    return trim_rotor(rotor, advance_ratio, target, replace(settings, inflow=steady.model()),
-                      initial=initial)
-
-
 __all__ = [
-    "FiniteStateTrim",
     "PrescribedInflow",
     "generalized_loads",
     "peters_he_trim",
-    "trim_with_inflow",
 ]

@@ -76,7 +76,6 @@ from __future__ import annotations
 import enum
 import logging
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -85,7 +84,14 @@ from numpy.typing import NDArray
 
 from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.inflow import Drees, InducedInflow, PittPetersSteady, UniformMomentum
-from rotorelastic.response.blade import BladeResponse, blade_response, corrected_force
+from rotorelastic.models import FlightCondition, Models, TrimKind
+from rotorelastic.response.blade import (
+    BladeResponse,
+    LoadCorrection,
+    blade_response,
+    corrected_force,
+)
+from rotorelastic.response.equilibrium import Equilibrium
 from rotorelastic.response.timefe import PeriodicSolution, TimeMesh, newton_step
 from rotorelastic.rotor import (
     Controls,
@@ -99,19 +105,17 @@ from rotorelastic.rotor import (
     modal_force,
     root_loads,
 )
-from rotorelastic.threads import one_blas_thread
 from rotorelastic.trim.vehicle import Vehicle, VehicleLoads, vehicle_balance
 
 LOG = logging.getLogger(__name__)
 
+SteadyModel = Drees | UniformMomentum | PittPetersSteady
+"""A steady inflow model of the Newton trim (or one with their ``distribution``: the
+prescribed Peters–He inflow of ``trim.finite_state``)."""
+
 MAX_ADVANCE_RATIO = 0.5
 """Highest flight advance ratio the trim accepts (quasi-steady attached-flow aerodynamics
 with Glauert/Drees inflow; beyond it the retreating side is deep in reversed flow)."""
-
-
-class TrimKind(enum.Enum):
-    PROPULSIVE = "propulsive"
-    WIND_TUNNEL = "wind_tunnel"
 
 
 class TrimFailure(enum.Enum):
@@ -137,8 +141,9 @@ class TrimError(SolutionError):
 
 
 @dataclass(frozen=True)
-class PropulsiveTrim:
-    """Free-flight trim of the helicopter: weight C_W = sigma ct_sigma, level flight."""
+class PropulsiveTarget:
+    """The resolved target of a free-flight trim (``trim.trim``'s ``PropulsiveTrim`` at
+    its flight condition): weight C_W = sigma ct_sigma, level flight."""
 
     vehicle: Vehicle
     ct_sigma: float
@@ -147,9 +152,10 @@ class PropulsiveTrim:
 
 
 @dataclass(frozen=True)
-class WindTunnelTrim:
-    """Rotor trim at a given shaft tilt (rad, forward positive) to C_T / sigma and hub
-    moments C_Mx (roll), C_My (pitch) (coefficients on rho pi R^2 (Omega R)^2 R)."""
+class WindTunnelTarget:
+    """The resolved target of a rotor trim at a given shaft tilt (rad, forward positive):
+    C_T / sigma and hub moments C_Mx (roll), C_My (pitch) (coefficients on
+    rho pi R^2 (Omega R)^2 R)."""
 
     ct_sigma: float
     shaft_tilt: float = 0.0
@@ -157,6 +163,9 @@ class WindTunnelTrim:
     pitch_moment: float = 0.0
 
     kind = TrimKind.WIND_TUNNEL
+
+
+Target = PropulsiveTarget | WindTunnelTarget
 
 
 _PROPULSIVE_NAMES = ("collective", "cosine", "sine", "tail_rotor", "shaft_tilt",
@@ -200,11 +209,8 @@ class TrimSettings:
     azimuths : int
         Azimuths of the force summation per revolution (a multiple of the blade number
         keeps the multiblade sum exact up to that harmonic).
-    inflow : Drees, UniformMomentum or PittPetersSteady
-        Steady inflow model (``inflow.SteadyInflow(...).model()``), with
-        ``distribution(C_T, mu, alpha_s[, C_L, C_M])``; Drees by default. With
-        ``uses_moments`` (Pitt–Peters) the trim carries the aerodynamic hub moments as
-        unknowns ``cl_inflow`` and ``cm_inflow``.
+
+    The steady inflow is a model choice (``Models.inflow``), not a setting.
     """
 
     mesh: TimeMesh = field(default_factory=TimeMesh)
@@ -216,7 +222,36 @@ class TrimSettings:
     max_step: float = math.radians(4.0)
     max_collective: float = math.radians(25.0)
     azimuths: int = 24
-    inflow: Drees | UniformMomentum | PittPetersSteady = field(default_factory=Drees)
+
+
+@dataclass(frozen=True, eq=False)
+class OuterIteration:
+    """The iteration of trims around the Newton trim, where the models ask for one.
+
+    Attributes
+    ----------
+    kind : str
+        ``"load-correction"`` (Leishman–Beddoes loads, ``trim.unsteady``) or
+        ``"peters-he"`` (the steady Peters–He inflow of the trimmed loads,
+        ``trim.finite_state``).
+    iterations : int
+        Trims after the starting one.
+    change_history : tuple of float
+        Largest change per iteration (trim variables; Peters–He: inflow states).
+    start : TrimSolution
+        The starting (quasi-steady, or Drees-inflow) trim.
+    correction : LoadCorrection or None
+        The last load correction (load-correction iteration).
+    inflow : PetersHeInflow or None
+        The converged steady inflow states (Peters–He).
+    """
+
+    kind: str
+    iterations: int
+    change_history: tuple[float, ...]
+    start: TrimSolution
+    correction: LoadCorrection | None = None
+    inflow: Any = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -249,6 +284,14 @@ class TrimSolution:
     variable_names : tuple of str
     residual : ndarray
         Final trim residual (see ``TrimSettings.tol``).
+    models : Models
+        The models it was trimmed with.
+    outer : OuterIteration or None
+        The iteration of trims around the Newton trim (Peters–He inflow,
+        Leishman–Beddoes loads).
+    condition : FlightCondition or None
+        The flight condition, and ``target`` the target as asked (``trim.trim``; a
+        propulsive target in hover was trimmed as a wind-tunnel one, ``kind``).
     """
 
     kind: TrimKind
@@ -271,6 +314,17 @@ class TrimSolution:
     residual: NDArray[np.float64]
     response_evaluations: int
     restart: TrimRestart | None = field(default=None, repr=False, compare=False)
+    models: Models = field(default_factory=Models)
+    outer: OuterIteration | None = None
+    condition: FlightCondition | None = None
+    target: Any = None  # the trim.api target it was asked for (before the hover rule)
+
+    @property
+    def equilibrium(self) -> Equilibrium:
+        """The trimmed blade response as the stability analysis' equilibrium."""
+        resp = self.response
+        return Equilibrium(resp.controls, resp.flight, resp.solution,
+                           np.asarray(self.hub.coefficients, float), self.iterations)
 
     @property
     def inflow(self) -> InducedInflow:
@@ -290,24 +344,6 @@ class _Evaluation:
 
 
 @dataclass(frozen=True, eq=False)
-class LoadCorrection:
-    """Loads added to the quasi-steady model's in a trim (a load-correction iteration).
-
-    Attributes
-    ----------
-    modal : callable
-        ``modal(psi) -> (nq, n)``: a modal force of azimuth alone added to the blade's
-        equations (e.g. the unsteady-minus-quasi-steady aerodynamic loads of a response).
-    hub : ndarray (6,)
-        Added to the hub coefficients (C_X, C_Y, C_T, C_Mx, C_My, C_Q) of every
-        evaluation.
-    """
-
-    modal: Callable[[NDArray], NDArray]
-    hub: NDArray
-
-
-@dataclass(frozen=True, eq=False)
 class TrimRestart:
     """What a trim leaves for a neighbouring one (``trim(..., warm_start=)``): the kept
     blade response (nodal values, at the trim variables ``x``), its time-FE factorization,
@@ -324,8 +360,9 @@ class _Problem:
     """The trim residual as a function of the trim variables, with warm starts."""
 
     def __init__(self, rotor: RotorModel, mu: float, target, settings: TrimSettings,
-                 correction: LoadCorrection | None = None):
+                 inflow: SteadyModel, correction: LoadCorrection | None = None):
         self.rotor, self.mu, self.target, self.s = rotor, mu, target, settings
+        self.inflow = inflow
         self.correction = correction
         self.weight = rotor.solidity * target.ct_sigma
         # the scale of the residual's forces and moments and of the inflow-moment unknowns:
@@ -341,7 +378,7 @@ class _Problem:
     @property
     def moments(self) -> bool:
         """Whether the inflow is built with hub moments (two more unknowns)."""
-        return isinstance(self.s.inflow, PittPetersSteady)
+        return isinstance(self.inflow, PittPetersSteady)
 
     @property
     def n_base(self) -> int:
@@ -360,12 +397,12 @@ class _Problem:
             tilt = math.atan(math.tan(alpha) * math.cos(phi))
             ct = x[6] * self.weight
         inflow: InducedInflow
-        if isinstance(self.s.inflow, PittPetersSteady):
+        if isinstance(self.inflow, PittPetersSteady):
             k = self.n_base
-            inflow = self.s.inflow.distribution(ct, mu, tilt, float(x[k]) * self.scale,
+            inflow = self.inflow.distribution(ct, mu, tilt, float(x[k]) * self.scale,
                                                 float(x[k + 1]) * self.scale)
         else:
-            inflow = self.s.inflow.distribution(ct, mu, tilt)
+            inflow = self.inflow.distribution(ct, mu, tilt)
         return Flight(mu, tilt, inflow)
 
     def __call__(self, x: NDArray, keep: bool = True, tol: float | None = None) -> _Evaluation:
@@ -497,6 +534,13 @@ class _ResponseFailed(Exception):
     pass
 
 
+def variable_names(target: Target, inflow: SteadyModel) -> tuple[str, ...]:
+    """The trim variables of a Newton trim at ``target`` with ``inflow`` (the layout of
+    ``TrimSolution.variable_names`` and of ``initial``)."""
+    names = _PROPULSIVE_NAMES if target.kind is TrimKind.PROPULSIVE else _WIND_NAMES
+    return (*names, *_MOMENT_NAMES) if isinstance(inflow, PittPetersSteady) else names
+
+
 def _initial_guess(rotor: RotorModel, mu: float, target, inflow_model) -> NDArray:
     """Rigid-blade, uniform-inflow estimate (Johnson, *Helicopter Theory*, Sec. 5.3):
     C_T / sigma = (a / 2) [theta_0.75 (1/3 + mu^2 / 2) - lambda / 2], zero cyclics; in
@@ -531,17 +575,18 @@ def _initial_guess(rotor: RotorModel, mu: float, target, inflow_model) -> NDArra
     return np.array([theta, 0.0, 0.0, *extra, *moments])
 
 
-@one_blas_thread
-def trim(
+def newton_trim(
     rotor: RotorModel,
     advance_ratio: float,
-    target: PropulsiveTrim | WindTunnelTrim,
+    target: Target,
     settings: TrimSettings = TrimSettings(),
+    inflow: SteadyModel | None = None,
     initial: NDArray | None = None,
     correction: LoadCorrection | None = None,
     warm_start: TrimSolution | None = None,
 ) -> TrimSolution:
-    """Trim the rotor (wind tunnel) or the helicopter (propulsive) with its elastic blades.
+    """The coupled Newton trim (the module docstring) at a resolved target; the package's
+    one trim, ``trim.trim``, calls it (and iterates it where the models ask).
 
     Parameters
     ----------
@@ -549,14 +594,18 @@ def trim(
     advance_ratio : float
         mu = V / (Omega R), flight speed (propulsive) or the rotor's advance ratio
         V cos alpha_s / (Omega R) (wind tunnel) (-); 0 <= mu <= 0.5.
-    target : PropulsiveTrim or WindTunnelTrim
+    target : PropulsiveTarget or WindTunnelTarget
     settings : TrimSettings
+    inflow : Drees, UniformMomentum, PittPetersSteady or a prescribed inflow
+        The steady inflow model, with ``distribution(C_T, mu, alpha_s[, C_L, C_M])``;
+        Drees if None. With Pitt–Peters the trim carries the aerodynamic hub moments as
+        unknowns ``cl_inflow`` and ``cm_inflow``.
     initial : ndarray, optional
         Starting trim variables in the order of ``TrimSolution.variable_names`` (rad;
         ``ct_inflow``, ``cl_inflow``, ``cm_inflow`` as C_T / C_W, C_L / C_W, C_M / C_W).
     correction : LoadCorrection, optional
         Loads added to the quasi-steady model's (the blade's modal force and the hub
-        coefficients), held fixed during this trim (``stability.unsteady.unsteady_trim``
+        coefficients), held fixed during this trim (``trim.unsteady.unsteady_trim``
         iterates them with the Leishman–Beddoes loads).
     warm_start : TrimSolution, optional
         A trim of the same rotor, flight and target whose kept blade response, time-FE
@@ -592,7 +641,8 @@ def trim(
     names: tuple[str, ...] = (_PROPULSIVE_NAMES if target.kind is TrimKind.PROPULSIVE
                               else _WIND_NAMES)
     s = settings
-    problem = _Problem(rotor, mu, target, s, correction)
+    inflow = Drees() if inflow is None else inflow
+    problem = _Problem(rotor, mu, target, s, inflow, correction)
     if problem.moments:
         names = (*names, *_MOMENT_NAMES)
     n_angles = len(_WIND_NAMES) if target.kind is TrimKind.WIND_TUNNEL else 6
@@ -603,7 +653,7 @@ def trim(
         restart = None  # another layout of variables, another rotor or time mesh
     if initial is None and restart is not None:
         initial = restart.x
-    x = (_initial_guess(rotor, mu, target, s.inflow) if initial is None
+    x = (_initial_guess(rotor, mu, target, inflow) if initial is None
          else np.asarray(initial, float).copy())
     if initial is None:  # start inside the collective limit, so that a stall shows a history
         x[0] = float(np.clip(x[0], -0.8 * s.max_collective, 0.8 * s.max_collective))

@@ -1,0 +1,205 @@
+"""The stability verb: the modes of the rotor about a trim (or a fixed-control equilibrium).
+
+``analyse(rotor, trim, models, method)`` linearizes the perturbation equations about the
+trimmed periodic response (the seed paper's Eq. 11) and finds their modes, with every
+model choice of :class:`~rotorelastic.models.Models`:
+
+- quasi-steady loads: the single-blade system (``stability.linearize``);
+- Leishman–Beddoes loads (attached, or with dynamic stall): the equilibrium re-solved
+  with its aerodynamic states at the trim's controls (``response.unsteady``), then the
+  system with the states (``stability.unsteady``);
+- fixed-frame subsystems (the perturbation inflow, ``Models.dynamic_inflow``, and
+  ``Models.fixed_frame``): the N blades coupled with them in multiblade coordinates
+  (``stability.multiblade``, ``stability.fixed_frame``), labels such as
+  ``"lag 1 regressive"``;
+
+and Floquet (default) or constant-coefficient eigenanalysis of the result.
+
+References
+----------
+Panda, B., Chopra, I., "Dynamics of composite rotor blades in forward flight", Vertica
+11 (1987) 187-209 (coupled trim, linearization about the time-FE response).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import xarray as xr
+
+from rotorelastic.errors import InputError
+from rotorelastic.inflow import SteadyInflow
+from rotorelastic.models import Models, choice
+from rotorelastic.response.equilibrium import Equilibrium
+from rotorelastic.response.unsteady import (
+    UnsteadyEquilibrium,
+    section_loads,
+    unsteady_equilibrium,
+)
+from rotorelastic.rotor import RotorModel
+from rotorelastic.stability.analysis import StabilityMethod, StabilityResult, stability
+from rotorelastic.stability.fixed_frame import subsystems
+from rotorelastic.stability.linearize import PeriodicLinearSystem, linearize
+from rotorelastic.stability.multiblade import (
+    MultibladeSystem,
+    multiblade_samples,
+    multiblade_stability,
+    multiblade_system,
+)
+from rotorelastic.stability.unsteady import STATE_SCALE, linearize_unsteady
+from rotorelastic.threads import one_blas_thread
+from rotorelastic.trim import TrimSolution
+
+DEFAULT_SAMPLES = 72
+"""Azimuths per rev of the linearized system (Magnus steps of 10 deg; lag damping
+converged to ~1e-6 /rev on the model rotor at mu = 0.3)."""
+
+
+@dataclass(frozen=True, eq=False)
+class TrimmedStability:
+    """Modes of the rotor about its (trimmed) periodic equilibrium.
+
+    Attributes
+    ----------
+    trim : TrimSolution or None
+        The trim (None about a fixed-control equilibrium).
+    models : Models
+        The models of the analysis.
+    equilibrium : Equilibrium or UnsteadyEquilibrium
+        The equilibrium linearized about (with the aerodynamic states where the loads
+        carry them).
+    system : PeriodicLinearSystem
+        The linearized perturbation equations (the multiblade system's where there are
+        fixed-frame subsystems).
+    result : StabilityResult
+        Damping (per rev, positive = stable) and frequency of each mode
+        (``MultibladeResult`` with fixed-frame subsystems).
+    multiblade : MultibladeSystem or None
+        The coupled system in multiblade coordinates, with fixed-frame subsystems.
+    blade : PeriodicLinearSystem
+        The single-blade system (``system`` itself without fixed-frame subsystems).
+    """
+
+    trim: TrimSolution | None
+    models: Models
+    equilibrium: Equilibrium | UnsteadyEquilibrium
+    system: PeriodicLinearSystem
+    result: StabilityResult
+    multiblade: MultibladeSystem | None
+    blade: PeriodicLinearSystem
+
+    @property
+    def lag_damping(self) -> float:
+        return self.result.lag_damping
+
+    @property
+    def lag_frequency(self) -> float:
+        return self.result.lag_frequency
+
+    def to_xarray(self) -> xr.Dataset:
+        """The modes as a Dataset over ``mode`` (CF units and long names)."""
+        res = self.result
+        ds = xr.Dataset(
+            {
+                "damping": ("mode", res.damping, {"units": "1/rev", "long_name":
+                                                  "modal damping, -Re(eta) (> 0 stable)"}),
+                "frequency": ("mode", res.frequency, {"units": "1/rev",
+                                                      "long_name": "modal frequency, Im(eta)"}),
+                "label": ("mode", list(res.labels), {"units": "1", "long_name": "mode label"}),
+            },
+            attrs={"method": res.method.value, "models": self.models.describe(),
+                   "Conventions": "CF-1.10"},
+        )
+        if self.trim is not None:
+            ds.attrs.update({"advance_ratio": self.trim.advance_ratio,
+                             "ct_sigma": self.trim.ct_sigma, "trim": self.trim.kind.value})
+        return ds
+
+
+def _steady_choices(models: Models) -> tuple:
+    """What a trim's equilibrium depends on: the section loads, the steady inflow and, for
+    the steady Peters–He inflow, its harmonics."""
+    harmonics = models.harmonics if models.inflow is SteadyInflow.PETERS_HE else None
+    return models.aero, models.inflow, harmonics
+
+
+@one_blas_thread
+def analyse(
+    rotor: RotorModel,
+    about: TrimSolution | Equilibrium | UnsteadyEquilibrium,
+    models: Models | None = None,
+    method: StabilityMethod | str = StabilityMethod.FLOQUET,
+    *,
+    reference: StabilityResult | None = None,
+    samples: int = DEFAULT_SAMPLES,
+) -> TrimmedStability:
+    """The modes of the rotor about a trim or an equilibrium (the one stability verb).
+
+    Parameters
+    ----------
+    rotor : RotorModel
+        The rotor the trim was solved with.
+    about : TrimSolution, Equilibrium or UnsteadyEquilibrium
+        A trim (``rotorelastic.trim.trim``), or an equilibrium at fixed controls
+        (``response.equilibrium.periodic_equilibrium``,
+        ``response.unsteady.unsteady_equilibrium``).
+    models : Models, optional
+        The models; by default those the trim was solved with (``Models()`` about an
+        equilibrium). Given with a trim, its section loads and steady inflow must be the
+        trim's (the equilibrium is theirs); the perturbation inflow and fixed-frame
+        subsystems are the analysis' own.
+    method : StabilityMethod or str
+        Floquet (default) or constant coefficient.
+    reference : StabilityResult, optional
+        Modes at a neighbouring condition, to track frequencies across a sweep (the
+        single-blade analysis; ignored where the size differs).
+    samples : int
+        Azimuths per rev of the linearized system (rounded up to a multiple of 2 N with
+        fixed-frame subsystems).
+
+    Raises
+    ------
+    InputError
+        Models whose section loads or steady inflow are not the trim's.
+    """
+    method = choice(StabilityMethod, method, "method")
+    if isinstance(about, TrimSolution):
+        trimmed: TrimSolution | None = about
+        equilibrium: Equilibrium | UnsteadyEquilibrium = about.equilibrium
+        if models is None:
+            models = about.models
+        elif _steady_choices(models) != _steady_choices(about.models):
+            raise InputError("models", models.describe(),
+                             f"the section loads and steady inflow of the trim "
+                             f"({about.models.describe()}): re-trim with these models")
+    else:
+        trimmed, equilibrium = None, about
+        models = Models() if models is None else models
+    aero = section_loads(rotor, models.aero)
+    if isinstance(equilibrium, UnsteadyEquilibrium) and aero is None:
+        raise InputError("models.aero", models.aero.value,
+                         "unsteady or dynamic-stall about an UnsteadyEquilibrium")
+    if aero is not None and not isinstance(equilibrium, UnsteadyEquilibrium):
+        equilibrium = unsteady_equilibrium(rotor, aero, equilibrium.controls,
+                                           equilibrium.flight, quasi_steady=equilibrium)
+    coupled = subsystems(models)
+    ns = multiblade_samples(samples, rotor.blades) if coupled else samples
+    if isinstance(equilibrium, UnsteadyEquilibrium):
+        assert aero is not None
+        blade = linearize_unsteady(rotor, aero, equilibrium, samples=ns)
+    else:
+        blade = linearize(rotor, equilibrium.controls, equilibrium.flight,
+                          equilibrium.response, samples=ns)
+    if not coupled:
+        if reference is not None and reference.vectors.shape[0] != blade.size:
+            reference = None
+        result = stability(blade, method, reference=reference)
+        return TrimmedStability(trimmed, models, equilibrium, blade, result, None, blade)
+    scale = STATE_SCALE if aero is not None else 1.0
+    couplings = [sub.couple(rotor, equilibrium, blade, aero, scale) for sub in coupled]
+    mb = multiblade_system(rotor, blade, couplings)
+    return TrimmedStability(trimmed, models, equilibrium, mb.system,
+                            multiblade_stability(mb, method), mb, blade)
+
+
+__all__ = ["DEFAULT_SAMPLES", "TrimmedStability", "analyse"]
