@@ -41,7 +41,7 @@ def rotor_state():
     from rotorelastic.config import load_case_data
     from rotorelastic.inflow.drees import Drees
     from rotorelastic.rotor import Controls, Flight, expand
-    from rotorelastic.study.analyses import stability_rotor
+    from rotorelastic.study.advance import stability_rotor
 
     rotor = stability_rotor(load_case_data({"preset": "model_rotor"}))
     rng = np.random.default_rng(1)

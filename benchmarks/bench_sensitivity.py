@@ -3,11 +3,11 @@
 
 Model rotor (the seed's Table 1, baseline layup, kim shear), 8 modes, propulsive trim at
 C_W/sigma = 0.08, mu = 0.35, Floquet with 72 azimuths. The point is the trim, the
-linearization and the Floquet analysis (``trimmed_stability``); the sensitivities are the
-frozen-equilibrium derivatives of every mode with respect to all 31 standard parameters
-(21 stiffness entries, k_h, k_v, Lock number, precone, pretwist, c_d0, a0, three damping
-ratios): one or two linearizations (or structural tangents) per parameter and the
-Frechet derivative of each Magnus step. The target is 3x the point;
+linearization and the Floquet analysis (``trim.trim`` and ``stability.analyse``); the
+sensitivities are the frozen-equilibrium derivatives of every mode with respect to all
+31 standard parameters (21 stiffness entries, k_h, k_v, Lock number, precone, pretwist,
+c_d0, a0, three damping ratios): one or two linearizations (or structural tangents) per
+parameter and the Frechet derivative of each Magnus step. The target is 3x the point;
 ``extra_info["ratio"]`` records the measured ratio of the medians (both on one BLAS
 thread, as the command line runs them).
 """
@@ -20,13 +20,20 @@ import pytest
 
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.models import FlightCondition
 from rotorelastic.section import ShearModel
+from rotorelastic.stability import analyse
 from rotorelastic.stability.sensitivity import point_sensitivity, standard_parameters
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.study.advance import stability_rotor
 from rotorelastic.threads import blas_threads
+from rotorelastic.trim import PropulsiveTrim, trim
 
 MU, CT_SIGMA = 0.35, 0.08
+
+
+def trimmed_stability(rotor, vehicle, ct_sigma, mu):
+    """The point: the propulsive trim and the modes about it."""
+    return analyse(rotor, trim(rotor, FlightCondition(mu, ct_sigma), PropulsiveTrim(vehicle)))
 
 
 @pytest.fixture(scope="module")

@@ -74,15 +74,18 @@ def test_trimmed_stability_point_by_element_count(benchmark, n_elements):
     """How a propulsively trimmed quasi-steady Floquet point (mu = 0.3) grows with the
     number of elements of a spanwise blade (8 modes in every case)."""
     from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.models import FlightCondition
     from rotorelastic.section import ShearModel
-    from rotorelastic.stability.trimmed import trimmed_stability
-    from rotorelastic.study.analyses import stability_rotor
+    from rotorelastic.stability import analyse
+    from rotorelastic.study.advance import stability_rotor
+    from rotorelastic.trim import PropulsiveTrim, trim
 
     case = _station_case(n_elements)
     rotor = stability_rotor(case, ShearModel(case.shear))
     vehicle = build_vehicle(case)
-    point = benchmark.pedantic(trimmed_stability, args=(rotor, vehicle, 0.08, 0.3),
-                               rounds=1, iterations=1)
+    point = benchmark.pedantic(
+        lambda: analyse(rotor, trim(rotor, FlightCondition(0.3, 0.08), PropulsiveTrim(vehicle))),
+        rounds=1, iterations=1)
     benchmark.extra_info["elements"] = n_elements
     benchmark.extra_info["lag_damping_per_rev"] = float(point.lag_damping)
     assert point.trim.converged

@@ -13,15 +13,12 @@ import pytest
 
 from rotorelastic.config import build_blade, load_case_data
 from rotorelastic.inflow.drees import Drees
+from rotorelastic.response.equilibrium import periodic_equilibrium
+from rotorelastic.response.unsteady import unsteady_equilibrium, unsteady_option
 from rotorelastic.rotor import Controls, Flight, build_rotor
 from rotorelastic.stability.analysis import floquet_stability
-from rotorelastic.stability.equilibrium import periodic_equilibrium
 from rotorelastic.stability.linearize import select_modes
-from rotorelastic.stability.unsteady import (
-    linearize_unsteady,
-    unsteady_equilibrium,
-    unsteady_option,
-)
+from rotorelastic.stability.unsteady import linearize_unsteady
 
 
 @pytest.fixture(scope="module")

@@ -14,25 +14,32 @@ import pytest
 
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.models import FlightCondition, Models
 from rotorelastic.numerics import gauss_legendre
 from rotorelastic.response.timefe import TimeMesh
 from rotorelastic.rotor import expand, modal_force
 from rotorelastic.rotor.jacobian import tangent_jacobian
-from rotorelastic.stability.multiblade import dynamic_inflow_stability
-from rotorelastic.stability.trimmed import trimmed_equilibrium, trimmed_stability
-from rotorelastic.stability.unsteady import unsteady_equilibrium, unsteady_option, unsteady_trim
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.stability import analyse
+from rotorelastic.study.advance import stability_rotor
 from rotorelastic.trim import PropulsiveTrim, trim
 
 MU = 0.35
 CT_SIGMA = 0.08
+CONDITION = FlightCondition(MU, CT_SIGMA)
+PITT_PETERS = Models(dynamic_inflow="pitt-peters")
+
+
+def trimmed_stability(rotor, vehicle, models=None):
+    """The point: the propulsive trim and the modes about it, with ``models``."""
+    models = Models() if models is None else models
+    return analyse(rotor, trim(rotor, CONDITION, PropulsiveTrim(vehicle), models))
 
 
 @pytest.fixture(scope="module")
 def model():
     case = load_case_data({"preset": "model_rotor"})
     rotor, vehicle = stability_rotor(case), build_vehicle(case)
-    point = trimmed_stability(rotor, vehicle, CT_SIGMA, MU)
+    point = trimmed_stability(rotor, vehicle)
     return rotor, vehicle, point
 
 
@@ -77,7 +84,7 @@ def test_tangent_jacobian_36_instants(benchmark, model):
 def test_propulsive_trim_mu035(benchmark, model):
     """Coupled propulsive trim (7 variables) from the default initial guess."""
     rotor, vehicle, _ = model
-    sol = benchmark.pedantic(trim, args=(rotor, MU, PropulsiveTrim(vehicle, CT_SIGMA)),
+    sol = benchmark.pedantic(trim, args=(rotor, CONDITION, PropulsiveTrim(vehicle)),
                              rounds=3, warmup_rounds=1)
     assert sol.converged
     benchmark.extra_info["blade_responses"] = sol.response_evaluations
@@ -87,43 +94,30 @@ def test_propulsive_trim_mu035(benchmark, model):
 def test_trimmed_stability_point_mu035(benchmark, model):
     """Trim + linearization + Floquet: one point of the study."""
     rotor, vehicle, _ = model
-    point = benchmark.pedantic(trimmed_stability, args=(rotor, vehicle, CT_SIGMA, MU),
+    point = benchmark.pedantic(trimmed_stability, args=(rotor, vehicle),
                                rounds=3, warmup_rounds=1)
     benchmark.extra_info["lag_damping_per_rev"] = point.lag_damping
     benchmark.extra_info["blade_responses"] = point.trim.response_evaluations
     assert point.lag_damping > 0
 
 
-def _dynamic_inflow_point(rotor, vehicle):
-    point = trim(rotor, MU, PropulsiveTrim(vehicle, CT_SIGMA))
-    return dynamic_inflow_stability(rotor, trimmed_equilibrium(point))
-
-
 def test_trimmed_point_with_dynamic_inflow_mu035(benchmark, model):
     """Trim, then the four blades and the three Pitt–Peters states in multiblade
     coordinates (linearization, inflow channels, Floquet over a blade passage)."""
     rotor, vehicle, _ = model
-    dyn = benchmark.pedantic(_dynamic_inflow_point, args=(rotor, vehicle), rounds=3,
+    dyn = benchmark.pedantic(trimmed_stability, args=(rotor, vehicle, PITT_PETERS), rounds=3,
                              warmup_rounds=1)
     benchmark.extra_info["lag_damping_per_rev"] = dyn.lag_damping
-    benchmark.extra_info["states"] = dyn.system.system.size
+    benchmark.extra_info["states"] = dyn.system.size
     assert dyn.lag_damping > 0
 
 
 def test_dynamic_inflow_stability_mu035(benchmark, model):
     """The multiblade stability with Pitt–Peters inflow alone, about a kept trim."""
     rotor, _, point = model
-    dyn = benchmark.pedantic(dynamic_inflow_stability, args=(rotor, point.equilibrium),
+    dyn = benchmark.pedantic(analyse, args=(rotor, point.trim, PITT_PETERS),
                              rounds=3, warmup_rounds=1)
     assert dyn.lag_damping > 0
-
-
-def _unsteady_dynamic_inflow_point(rotor, vehicle):
-    lb = unsteady_option(rotor)
-    solution = unsteady_trim(rotor, lb, MU, PropulsiveTrim(vehicle, CT_SIGMA)).solution
-    eq = trimmed_equilibrium(solution)
-    ueq = unsteady_equilibrium(rotor, lb, eq.controls, eq.flight, quasi_steady=eq)
-    return dynamic_inflow_stability(rotor, ueq, aero=lb)
 
 
 def test_trimmed_unsteady_point_with_dynamic_inflow_mu035(benchmark, model):
@@ -131,7 +125,10 @@ def test_trimmed_unsteady_point_with_dynamic_inflow_mu035(benchmark, model):
     equilibrium with the LB states, then the four blades, their LB states and the three
     Pitt–Peters states in multiblade coordinates."""
     rotor, vehicle, _ = model
-    dyn = benchmark.pedantic(_unsteady_dynamic_inflow_point, args=(rotor, vehicle), rounds=1)
+    dyn = benchmark.pedantic(
+        trimmed_stability, args=(rotor, vehicle, Models(aero="unsteady",
+                                                        dynamic_inflow="pitt-peters")),
+        rounds=1)
     benchmark.extra_info["lag_damping_per_rev"] = dyn.lag_damping
-    benchmark.extra_info["states"] = dyn.system.system.size
+    benchmark.extra_info["states"] = dyn.system.size
     assert dyn.lag_damping > 0

@@ -9,6 +9,7 @@ import pytest
 
 from rotorelastic.config import build_blade, load_case_data
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.models import FlightCondition
 from rotorelastic.rotor import build_rotor
 from rotorelastic.trim import PropulsiveTrim, trim
 
@@ -18,10 +19,11 @@ def setup():
     case = load_case_data({"preset": "model_rotor"})
     rotor = build_rotor(build_blade(case), blades=4, chord=case.rotor.chord, lock_number=6.5,
                         tip_mach=0.27, reference_pitch=math.radians(8))
-    return rotor, PropulsiveTrim(build_vehicle(case), 0.07)
+    return rotor, PropulsiveTrim(build_vehicle(case))
 
 
 def test_propulsive_trim_point(benchmark, setup):
     rotor, target = setup
-    sol = benchmark.pedantic(trim, args=(rotor, 0.2, target), rounds=3, warmup_rounds=1)
+    sol = benchmark.pedantic(trim, args=(rotor, FlightCondition(0.2, 0.07), target), rounds=3,
+                             warmup_rounds=1)
     assert sol.converged

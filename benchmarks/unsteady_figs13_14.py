@@ -1,9 +1,10 @@
 """The seed paper's Figs. 13-14: lag damping, quasi-steady vs unsteady aerodynamics.
 
 Full-scale BO-105-like rotor (preset ``fullscale_rotor``), baseline and negative
-pitch-lag layups; wind-tunnel trim (``trim.WindTunnelTrim`` at the drag-balance shaft tilt
-of ``stability.equilibrium.drag_shaft_tilt``) with quasi-steady loads, then one stability
-point per aerodynamic model at the trimmed controls (Floquet, 8 modes, 72 azimuths).
+pitch-lag layups; wind-tunnel trim (``trim.DragBalanceTrim``: at the drag-balance shaft
+tilt) with quasi-steady loads, then one stability point per aerodynamic model about the
+trimmed equilibrium (``stability.analyse`` of the equilibrium, at the trimmed controls;
+Floquet, 8 modes, 72 azimuths).
 Prints JSON lines and the time of each unsteady point.
 Run: ``python benchmarks/unsteady_figs13_14.py [fig13|fig14]``.
 """
@@ -17,12 +18,11 @@ import time
 import numpy as np
 
 from rotorelastic.config import build_blade, load_case_data
+from rotorelastic.models import FlightCondition, Models
 from rotorelastic.rotor import build_rotor
-from rotorelastic.stability.equilibrium import analyse, drag_shaft_tilt
+from rotorelastic.stability import analyse
 from rotorelastic.stability.linearize import select_modes
-from rotorelastic.stability.trimmed import trimmed_equilibrium
-from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option
-from rotorelastic.trim import WindTunnelTrim, trim
+from rotorelastic.trim import DragBalanceTrim, trim
 
 SPEED_OF_SOUND = 340.3
 
@@ -39,14 +39,14 @@ def rotor_for(layup: str):
 
 
 def point(rotor, cfg, ct_sigma, mu, initial, refs):
-    tilt = drag_shaft_tilt(mu, ct_sigma * rotor.solidity, cfg.vehicle.flat_plate_area)
-    solution = trim(rotor, mu, WindTunnelTrim(ct_sigma, tilt), initial=initial)
-    eq = trimmed_equilibrium(solution)
-    _, qs = analyse(rotor, eq, reference=refs[0])
+    solution = trim(rotor, FlightCondition(mu, ct_sigma),
+                    DragBalanceTrim(cfg.vehicle.flat_plate_area), initial=initial)
+    qs = analyse(rotor, solution, reference=refs[0]).result
     t = time.perf_counter()
-    _, us, ueq = analyse_unsteady(rotor, unsteady_option(rotor), eq, reference=refs[1])
+    unsteady = analyse(rotor, solution.equilibrium, Models(aero="unsteady"),
+                       reference=refs[1])
     dt = time.perf_counter() - t
-    return solution.variable_history[-1], qs, us, ueq, dt
+    return solution.variable_history[-1], qs, unsteady.result, unsteady.equilibrium, dt
 
 
 def main(which: str) -> None:

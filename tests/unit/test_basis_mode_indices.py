@@ -6,7 +6,7 @@ from __future__ import annotations
 from rotorelastic.config import load_case_data
 from rotorelastic.modes import ModeKind
 from rotorelastic.rotor import basis_mode_indices
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.study.advance import stability_rotor
 
 
 def test_condensed_and_modal_bases():

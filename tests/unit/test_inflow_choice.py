@@ -20,14 +20,14 @@ from rotorelastic.inflow import (
     pitt_peters_steady,
     prandtl_tip_loss,
 )
+from rotorelastic.models import Models
 from rotorelastic.rotor import Flight, RootLoads, hub_loads
 from rotorelastic.rotor.model import TipLoss, tip_loss_factor
-from rotorelastic.trim import TrimSettings
 from rotorelastic.trim.solver import pitt_peters_moments
 
 
 def test_choices_are_objects_and_the_default_is_drees():
-    assert TrimSettings().inflow == Drees()
+    assert Models().inflow.model() == Drees()
     assert SteadyInflow("drees").model() == Drees()
     assert SteadyInflow("uniform").model() == UniformMomentum()
     assert SteadyInflow("pitt-peters").model() == PittPetersSteady()

@@ -11,7 +11,7 @@ import rotorelastic as rel
 from rotorelastic.cli import main
 from rotorelastic.modes import ModeKind
 from rotorelastic.modes.basis import DEFAULT_BASIS, describe
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.study.advance import stability_rotor
 
 CASE = "examples/forward_flight.yaml"
 

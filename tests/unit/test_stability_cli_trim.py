@@ -28,7 +28,7 @@ def test_wind_tunnel_trim_on_request(capsys):
     assert doc["trim"] == "wind-tunnel"
     # the drag-balance tilt tan a = (1/2) mu^2 (f / pi R^2) / C_T of the case's vehicle
     from rotorelastic.config import load_case
-    from rotorelastic.stability.equilibrium import drag_shaft_tilt
+    from rotorelastic.trim import drag_shaft_tilt
 
     case = load_case(CASE)
     ct = case.flight.ct_sigma * case.rotor.blades * case.rotor.chord / (np.pi * case.rotor.radius)

@@ -11,6 +11,7 @@ import pytest
 from rotorelastic.config import build_blade, load_case_data
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError, SolutionError
+from rotorelastic.models import FlightCondition
 from rotorelastic.rotor import build_rotor
 from rotorelastic.trim import (
     PropulsiveTrim,
@@ -32,13 +33,14 @@ def rotor():
 @pytest.mark.parametrize("mu", [-0.1, 0.55, float("nan")])
 def test_advance_ratio_out_of_range(rotor, mu):
     with pytest.raises(InputError, match="advance_ratio"):
-        trim(rotor, mu, WindTunnelTrim(0.07))
+        trim(rotor, FlightCondition(mu, 0.07), WindTunnelTrim())
 
 
 def test_thrust_beyond_reach_is_reported_as_stall(rotor):
     """C_T / sigma = 0.29 needs a collective beyond 25 deg at the tip Mach of the model."""
     with pytest.raises(TrimError) as info:
-        trim(rotor, 0.0, WindTunnelTrim(0.29), TrimSettings(max_step=math.radians(8)))
+        trim(rotor, FlightCondition(0.0, 0.29), WindTunnelTrim(),
+             settings=TrimSettings(max_step=math.radians(8)))
     err = info.value
     assert err.reason is TrimFailure.STALL
     assert isinstance(err, SolutionError)
@@ -49,7 +51,8 @@ def test_thrust_beyond_reach_is_reported_as_stall(rotor):
 
 def test_iteration_limit_reports_history_and_last_iterate(rotor):
     with pytest.raises(TrimError) as info:
-        trim(rotor, 0.2, WindTunnelTrim(0.07), TrimSettings(max_iterations=1))
+        trim(rotor, FlightCondition(0.2, 0.07), WindTunnelTrim(),
+             settings=TrimSettings(max_iterations=1))
     err = info.value
     assert err.reason is TrimFailure.NOT_CONVERGED
     assert len(err.history) == 2 and err.history[-1] > 1e-7
@@ -62,6 +65,6 @@ def test_controls_without_effect_give_a_singular_jacobian(rotor):
     veh = build_vehicle(load_case_data({"preset": "model_rotor"}))
     dead = dataclasses.replace(veh, tail_rotor_lift_slope=1e-12)
     with pytest.raises(TrimError) as info:
-        trim(rotor, 0.2, PropulsiveTrim(dead, 0.07))
+        trim(rotor, FlightCondition(0.2, 0.07), PropulsiveTrim(dead))
     assert info.value.reason is TrimFailure.SINGULAR
     assert len(info.value.history) == 1

@@ -13,9 +13,10 @@ from rotorelastic.cli import main
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
+from rotorelastic.models import FlightCondition
 from rotorelastic.section import ShearModel
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.stability import analyse
+from rotorelastic.study.advance import stability_rotor
 from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
 from rotorelastic.trim import trim as trim_rotor
 
@@ -35,7 +36,7 @@ def test_hover_trim_to_zero_thrust(rotor):
     int_0^1 (theta_75 + theta_tw (r - 0.75)) r^2 dr = theta_75 / 3, so theta_75 = 0; the
     hub cut-out (0.015 R) and the elastic twist move it by hundredths of a degree."""
     _, model = rotor
-    sol = trim_rotor(model, 0.0, WindTunnelTrim(0.0))
+    sol = trim_rotor(model, FlightCondition(0.0, 0.0), WindTunnelTrim())
     assert sol.converged
     ct = sol.hub.coefficients[2]
     assert abs(ct) < 1e-8 * model.solidity
@@ -49,7 +50,9 @@ def test_zero_thrust_lag_damping_is_the_limit_of_the_square_root_law(rotor):
     (the terms linear in C_T add 2 %); the zero point is no special case."""
     case, model = rotor
     vehicle = build_vehicle(case)
-    lag = [trimmed_stability(model, vehicle, ct, 0.0).result for ct in (0.0, 1e-4, 2e-4)]
+    lag = [analyse(model, trim_rotor(model, FlightCondition(0.0, ct),
+                                     PropulsiveTrim(vehicle))).result
+           for ct in (0.0, 1e-4, 2e-4)]
     d = np.array([r.damping[r.index("lag 1")] for r in lag])
     assert np.all(np.isfinite(d))
     assert (d[2] - d[0]) / (d[1] - d[0]) == pytest.approx(math.sqrt(2.0), rel=0.05)
@@ -58,7 +61,7 @@ def test_zero_thrust_lag_damping_is_the_limit_of_the_square_root_law(rotor):
 def test_propulsive_trim_refuses_zero_thrust(rotor):
     _, model = rotor
     with pytest.raises(InputError, match="wind-tunnel"):
-        trim_rotor(model, 0.2, PropulsiveTrim(build_vehicle(rotor[0]), 0.0))
+        trim_rotor(model, FlightCondition(0.2, 0.0), PropulsiveTrim(build_vehicle(rotor[0])))
 
 
 def test_cli_hover_range_from_zero(capsys):

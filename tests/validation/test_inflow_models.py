@@ -43,14 +43,14 @@ from rotorelastic.inflow import (
     pitt_peters_steady,
     prandtl_tip_loss,
 )
+from rotorelastic.models import FlightCondition, Models
 from rotorelastic.response.blade import blade_response
 from rotorelastic.response.timefe import TimeMesh
 from rotorelastic.rotor import Controls, Flight, hub_loads, root_loads
 from rotorelastic.rotor.model import TipLoss
 from rotorelastic.section import ShearModel
-from rotorelastic.study.analyses import stability_rotor
-from rotorelastic.trim import PropulsiveTrim, TrimSettings, WindTunnelTrim, trim
-from rotorelastic.trim.finite_state import trim_with_inflow
+from rotorelastic.study.advance import stability_rotor
+from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim, trim
 
 CT_SIGMA = 0.08
 
@@ -80,7 +80,7 @@ def test_hover_mean_inflow_is_glauert_momentum(ct):
 
 @pytest.mark.slow
 def test_hover_trims_agree(rotor):
-    sols = {m: trim(rotor, 0.0, WindTunnelTrim(CT_SIGMA), TrimSettings(inflow=m.model()))
+    sols = {m: trim(rotor, FlightCondition(0.0, CT_SIGMA), WindTunnelTrim(), Models(inflow=m))
             for m in SteadyInflow if m is not SteadyInflow.PETERS_HE}
     base = sols[SteadyInflow.DREES]
     # Drees in hover has no gradients: the uniform trim is the same computation
@@ -143,7 +143,8 @@ def trims(request, rotor, case):
     vehicle = build_vehicle(case)
     # Peters–He's steady inflow is an iteration of trims (trim.finite_state, 15 states)
     return request.param, {
-        m: trim_with_inflow(rotor, request.param, PropulsiveTrim(vehicle, CT_SIGMA), m)
+        m: trim(rotor, FlightCondition(request.param, CT_SIGMA), PropulsiveTrim(vehicle),
+                Models(inflow=m, harmonics=4))
         for m in SteadyInflow
     }
 

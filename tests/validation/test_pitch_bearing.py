@@ -11,11 +11,13 @@ from rotorelastic.beam import Blade, RootHinge
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
+from rotorelastic.models import FlightCondition
 from rotorelastic.modes import ModeKind, fan_plot
 from rotorelastic.section import ShearModel
 from rotorelastic.section.properties import SectionMass, SectionProperties
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.stability import analyse
+from rotorelastic.study.advance import stability_rotor
+from rotorelastic.trim import PropulsiveTrim, trim
 
 GJ, LENGTH, MASS, I_FLAP, I_LAG = 1e4, 5.0, 5.0, 1e-4, 2e-2
 
@@ -53,7 +55,8 @@ def test_torsion_frequencies_on_a_torsion_spring_are_exact(kappa):
 def _hover(case_data):
     case = load_case_data(case_data)
     rotor = stability_rotor(case, ShearModel(case.shear))
-    return trimmed_stability(rotor, build_vehicle(case), 0.08, 0.0).result
+    return analyse(rotor, trim(rotor, FlightCondition(0.0, 0.08),
+                               PropulsiveTrim(build_vehicle(case)))).result
 
 
 def _with_bearing(stiffness):

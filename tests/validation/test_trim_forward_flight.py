@@ -20,6 +20,7 @@ import pytest
 
 from rotorelastic.config import build_blade, load_case_data
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.models import FlightCondition
 from rotorelastic.rotor import build_rotor
 from rotorelastic.trim import PropulsiveTrim, trim, trim_dataset
 
@@ -30,7 +31,7 @@ def trimmed(request):
     rotor = build_rotor(build_blade(case), blades=4, chord=case.rotor.chord, lock_number=6.5,
                         tip_mach=0.27, reference_pitch=math.radians(8))
     vehicle = build_vehicle(case)
-    sol = trim(rotor, request.param, PropulsiveTrim(vehicle, 0.07))
+    sol = trim(rotor, FlightCondition(request.param, 0.07), PropulsiveTrim(vehicle))
     return sol, trim_dataset(sol), vehicle
 
 

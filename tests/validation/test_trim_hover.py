@@ -20,6 +20,7 @@ import pytest
 
 from rotorelastic.aero import AnalyticAirfoil, QuasiSteady
 from rotorelastic.config import build_blade, load_case_data
+from rotorelastic.models import FlightCondition, Models
 from rotorelastic.rotor import aero_loads, build_rotor
 from rotorelastic.trim import TrimSettings, WindTunnelTrim, trim
 
@@ -30,7 +31,7 @@ def hover():
     aero = QuasiSteady(AnalyticAirfoil(lift_slope_incompressible=5.73, cd0=0.0))
     rotor = build_rotor(build_blade(case), blades=4, chord=case.rotor.chord, lock_number=6.5,
                         tip_mach=0.27, reference_pitch=math.radians(8), aero=aero)
-    return trim(rotor, 0.0, WindTunnelTrim(0.08), TrimSettings())
+    return trim(rotor, FlightCondition(0.0, 0.08), WindTunnelTrim(), Models(), TrimSettings())
 
 
 def test_thrust_reaches_the_target_and_cyclics_vanish(hover):

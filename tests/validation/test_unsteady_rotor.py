@@ -34,12 +34,13 @@ from rotorelastic.aero.indicial import INPUT_MAP
 from rotorelastic.aero.leishman_beddoes import state_derivative
 from rotorelastic.config import build_blade, load_case_data
 from rotorelastic.inflow.drees import Drees
+from rotorelastic.response.equilibrium import periodic_equilibrium
+from rotorelastic.response.unsteady import unsteady_equilibrium
 from rotorelastic.rotor import Controls, Flight, build_rotor
 from rotorelastic.rotor.unsteady import UnsteadyAero, aero_state_count, periodic_states
 from rotorelastic.stability.analysis import constant_coefficient_stability, floquet_stability
-from rotorelastic.stability.equilibrium import periodic_equilibrium
 from rotorelastic.stability.linearize import linearize, select_modes
-from rotorelastic.stability.unsteady import linearize_unsteady, unsteady_equilibrium
+from rotorelastic.stability.unsteady import linearize_unsteady
 
 
 def _harmonic(values: np.ndarray, n: int) -> complex:

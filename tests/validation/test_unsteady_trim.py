@@ -1,4 +1,4 @@
-"""Trims with the Leishman–Beddoes loads (``stability.unsteady.unsteady_trim``).
+"""Trims with the Leishman–Beddoes loads (``trim.trim`` with unsteady ``Models``).
 
 Sources: in steady flow the indicial response settles to the quasi-steady value
 (Leishman & Nguyen 1990, AIAA J. 28(5); Leishman 2006, Ch. 8), so in hover the unsteady
@@ -16,9 +16,12 @@ import pytest
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import SolutionError
-from rotorelastic.stability.unsteady import _correction_values, unsteady_option, unsteady_trim
-from rotorelastic.study.analyses import stability_rotor
-from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
+from rotorelastic.models import FlightCondition, Models
+from rotorelastic.response.unsteady import correction_values, unsteady_option
+from rotorelastic.study.advance import stability_rotor
+from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim, drag_shaft_tilt, trim
+
+UNSTEADY = Models(aero="unsteady")
 
 
 @pytest.fixture(scope="module")
@@ -29,27 +32,28 @@ def model():
 
 
 def test_hover_is_the_quasi_steady_trim(model):
-    rotor, _, lb = model
-    ut = unsteady_trim(rotor, lb, 0.0, WindTunnelTrim(0.08, 0.0))
+    rotor, _, _ = model
+    sol = trim(rotor, FlightCondition(0.0, 0.08), WindTunnelTrim(0.0), UNSTEADY)
+    ut = sol.outer
     assert ut.iterations == 1
     # the hover states are steady: LB loads equal the quasi-steady ones (round-off)
     assert np.abs(ut.correction.hub).max() < 1e-12
-    np.testing.assert_allclose(ut.solution.variable_history[-1],
-                               ut.quasi_steady.variable_history[-1], atol=1e-10)
+    np.testing.assert_allclose(sol.variable_history[-1],
+                               ut.start.variable_history[-1], atol=1e-10)
 
 
 @pytest.mark.slow
 def test_forward_flight_reaches_the_fixed_point_with_bounded_shifts(model):
     rotor, vehicle, lb = model
-    ut = unsteady_trim(rotor, lb, 0.2, PropulsiveTrim(vehicle, 0.08))
-    sol = ut.solution
+    sol = trim(rotor, FlightCondition(0.2, 0.08), PropulsiveTrim(vehicle), UNSTEADY)
+    ut = sol.outer
     assert sol.converged and ut.change_history[-1] <= 1e-6
     # fixed point: the correction of the final response is the one the trim carried
     used = np.concatenate([ut.correction.modal(np.arange(lb.grid) * 2 * np.pi / lb.grid)
                            .ravel(), ut.correction.hub])
-    own = _correction_values(rotor, lb, sol.controls, sol.flight, sol.response.solution)
+    own = correction_values(rotor, lb, sol.controls, sol.flight, sol.response.solution)
     assert np.abs(own - used).max() <= 1e-4 * np.abs(own).max()
-    shift = np.degrees(sol.variable_history[-1][:3] - ut.quasi_steady.variable_history[-1][:3])
+    shift = np.degrees(sol.variable_history[-1][:3] - ut.start.variable_history[-1][:3])
     assert np.all(np.abs(shift) < 1.0) and np.abs(shift).max() > 0.05  # bounded, not nil
     # the LB thrust deficit at the quasi-steady controls is a few per cent of C_T
     assert 0 < -ut.correction.hub[2] < 0.1 * 0.08 * rotor.solidity
@@ -62,11 +66,9 @@ def test_forward_flight_reaches_the_fixed_point_with_bounded_shifts(model):
     "they meet the analytic airfoil's lift jump at alpha = +-90 deg in reversed flow (time-FE "
     "Newton two-cycles at a residual of 8e-6); 0.06 and 0.08 converge (23, 20 trims)"))
 def test_full_scale_fig14_high_thrust():
-    from rotorelastic.stability.equilibrium import drag_shaft_tilt
-
     case = load_case_data({"preset": "fullscale_rotor",
                            "section": {"layup": "fullscale_negative_pitch_lag"}})
     rotor = stability_rotor(case)
     tilt = drag_shaft_tilt(0.35, 0.10 * rotor.solidity, case.vehicle.flat_plate_area)
-    ut = unsteady_trim(rotor, unsteady_option(rotor), 0.35, WindTunnelTrim(0.10, tilt))
-    assert ut.solution.converged
+    sol = trim(rotor, FlightCondition(0.35, 0.10), WindTunnelTrim(tilt), UNSTEADY)
+    assert sol.converged

@@ -27,7 +27,7 @@ from rotorelastic.config import load_case_data
 from rotorelastic.inflow.drees import Drees
 from rotorelastic.rotor import Controls, Flight, _aero_kernel
 from rotorelastic.rotor.model import BladeState, TipLoss, aero_loads
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.study.advance import stability_rotor
 
 pytest.importorskip("numba")
 

@@ -37,12 +37,14 @@ from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
 from rotorelastic.inflow.drees import Drees
+from rotorelastic.models import FlightCondition
 from rotorelastic.modes import ModeKind
 from rotorelastic.rotor import AxialTreatment, Controls, Flight, build_rotor, expand, modal_force
 from rotorelastic.rotor.jacobian import structural_tangents, tangent_jacobian
+from rotorelastic.stability import analyse
 from rotorelastic.stability.linearize import _basis_indices, first_order
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.study.advance import stability_rotor
+from rotorelastic.trim import PropulsiveTrim, trim
 from rotorelastic.trim.solver import TrimError
 
 LAYUPS = ("baseline", "symmetric_a", "symmetric_b", "symmetric_c", "symmetric_d",
@@ -65,10 +67,12 @@ def _setup(layup: str, axial: str | None):
 def _hover(layup: str):
     """Hover trims of both treatments (the modal one started from the condensed trim)."""
     case, rotor = _setup(layup, "condensed")
-    cond = trimmed_stability(rotor, build_vehicle(case), 0.08, 0.0)
+    cond = analyse(rotor, trim(rotor, FlightCondition(0.0, 0.08),
+                               PropulsiveTrim(build_vehicle(case))))
     case_m, rotor_m = _setup(layup, "modal")
-    modal = trimmed_stability(rotor_m, build_vehicle(case_m), 0.08, 0.0,
-                              initial=cond.trim.variable_history[-1])
+    modal = analyse(rotor_m, trim(rotor_m, FlightCondition(0.0, 0.08),
+                                  PropulsiveTrim(build_vehicle(case_m)),
+                                  initial=cond.trim.variable_history[-1]))
     return cond, modal
 
 
@@ -133,7 +137,8 @@ def test_case_entry_condensed_gives_the_pinned_dampings(point):
     if float(mu) == 0.0:
         result = _hover(layup)[0].result
     else:
-        result = trimmed_stability(rotor, build_vehicle(case), 0.08, float(mu)).result
+        result = analyse(rotor, trim(rotor, FlightCondition(float(mu), 0.08),
+                                     PropulsiveTrim(build_vehicle(case)))).result
     for label, (damping, frequency) in PINNED[point].items():
         assert _mode(result, label) == pytest.approx((damping, frequency), rel=1e-8,
                                                      abs=1e-10), label
@@ -298,8 +303,10 @@ def test_hover_modal_basis_overstates_the_tension_and_the_frequencies(layup):
 @pytest.mark.parametrize("layup", ["baseline", "antisymmetric_a"])
 def test_forward_flight_modal_trim(layup):
     case, rotor = _setup(layup, "condensed")
-    cond = trimmed_stability(rotor, build_vehicle(case), 0.08, 0.35)
+    cond = analyse(rotor, trim(rotor, FlightCondition(0.35, 0.08),
+                               PropulsiveTrim(build_vehicle(case))))
     case_m, rotor_m = _setup(layup, "modal")
-    modal = trimmed_stability(rotor_m, build_vehicle(case_m), 0.08, 0.35,
-                              initial=cond.trim.variable_history[-1])
+    modal = analyse(rotor_m, trim(rotor_m, FlightCondition(0.35, 0.08),
+                                  PropulsiveTrim(build_vehicle(case_m)),
+                                  initial=cond.trim.variable_history[-1]))
     assert _mode(modal.result, "lag 1")[1] > _mode(cond.result, "lag 1")[1]

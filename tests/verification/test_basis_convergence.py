@@ -22,8 +22,10 @@ import pytest
 
 from rotorelastic.config import build_rotor_model, load_case, load_case_data
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.models import FlightCondition
 from rotorelastic.section import ShearModel
-from rotorelastic.stability.trimmed import trimmed_stability
+from rotorelastic.stability import analyse
+from rotorelastic.trim import PropulsiveTrim, trim
 
 REFERENCE_MODES = 24  # three times the default basis
 CT_SIGMA = 0.08
@@ -40,7 +42,7 @@ def _point(name, mu, n_modes):
     case, shear = _case(name)
     rotor = build_rotor_model(case, shear, n_modes=n_modes)
     vehicle = build_vehicle(case) if case.vehicle is not None else None
-    pt = trimmed_stability(rotor, vehicle, CT_SIGMA, mu)
+    pt = analyse(rotor, trim(rotor, FlightCondition(mu, CT_SIGMA), PropulsiveTrim(vehicle)))
     r = pt.result
     return r.damping[r.index("lag 1")], pt.equilibrium.controls.collective
 

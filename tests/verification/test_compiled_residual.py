@@ -29,15 +29,20 @@ from rotorelastic.inflow.drees import Drees
 from rotorelastic.rotor import (
     Controls,
     Flight,
-    _compiled_residual,
     build_rotor,
     expand,
     modal_force,
     modal_root_loads,
     root_loads,
 )
-from rotorelastic.rotor.model import _LOAD_SLOTS, AxialTreatment, TipLoss, _modal_residual
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.rotor.model import (
+    _LOAD_SLOTS,
+    AxialTreatment,
+    TipLoss,
+    _modal_residual,
+    compiled_force,
+)
+from rotorelastic.study.advance import stability_rotor
 
 pytest.importorskip("numba")
 
@@ -99,7 +104,7 @@ def test_compiled_modal_force_equals_the_general_path(rotor, case):
     mu, tilt = CASES[case], 0.05
     flight = Flight(mu, tilt, Drees().distribution(0.08 * r_.solidity, mu, tilt))
     controls = Controls(0.15, 0.05, -0.08)
-    fast = _compiled_residual.compiled_modal_force(r_, controls, flight, _LOAD_SLOTS)
+    fast = compiled_force(r_, controls, flight, _LOAD_SLOTS)
     assert fast is not None
     if case == "sprung, damped root":
         assert r_.beam.root_springs is not None and r_.beam.damping_matrix is not None
@@ -145,8 +150,8 @@ def test_other_rotors_take_the_general_path(rotor, monkeypatch):
         dataclasses.replace(rotor, aero=object()),
     ]
     for other in others:
-        assert _compiled_residual.compiled_modal_force(other, controls, flight, slots) is None
-    fast = _compiled_residual.compiled_modal_force(rotor, controls, flight, slots)
+        assert compiled_force(other, controls, flight, slots) is None
+    fast = compiled_force(rotor, controls, flight, slots)
     monkeypatch.setitem(kernels._COMPILED, "residual_density_points", None)
     psi = _instants()
     assert fast(psi, *_state(rotor, psi)) is None

@@ -24,9 +24,16 @@ import pytest
 
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.models import FlightCondition, Models
 from rotorelastic.section import ShearModel
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.stability import analyse
+from rotorelastic.study.advance import stability_rotor
+from rotorelastic.trim import PropulsiveTrim, trim
+
+
+def _trimmed(rotor, case, mu, models=Models()):
+    solution = trim(rotor, FlightCondition(mu, 0.08), PropulsiveTrim(build_vehicle(case)))
+    return analyse(rotor, solution, models)
 
 PINNED = json.loads((Path(__file__).parents[1] / "data" / "regression" /
                      "trimmed_dampings.json").read_text())
@@ -38,7 +45,7 @@ def test_every_damping_is_unchanged(point):
     layup, mu = point.split("@")
     case = load_case_data({"preset": "model_rotor", "section": {"layup": layup}})
     rotor = stability_rotor(case, ShearModel(case.shear))
-    result = trimmed_stability(rotor, build_vehicle(case), 0.08, float(mu)).result
+    result = _trimmed(rotor, case, float(mu)).result
     ours = {lab: (float(d), float(f))
             for lab, d, f in zip(result.labels, result.damping, result.frequency, strict=True)}
     assert set(ours) == set(PINNED[point])
@@ -56,13 +63,10 @@ DYNAMIC = json.loads((Path(__file__).parents[1] / "data" / "regression" /
 def test_dynamic_inflow_dampings_are_unchanged(point):
     """The multiblade modes with Pitt–Peters inflow (lag 1 and flap 1 in every form, the
     inflow modes) at two trimmed points, pinned as above (computed by this package)."""
-    from rotorelastic.stability.multiblade import dynamic_inflow_stability
-
     layup, mu = point.split("@")
     case = load_case_data({"preset": "model_rotor", "section": {"layup": layup}})
     rotor = stability_rotor(case, ShearModel(case.shear))
-    eq = trimmed_stability(rotor, build_vehicle(case), 0.08, float(mu)).equilibrium
-    result = dynamic_inflow_stability(rotor, eq).result
+    result = _trimmed(rotor, case, float(mu), Models(dynamic_inflow="pitt-peters")).result
     ours = {lab: (float(d), float(f))
             for lab, d, f in zip(result.labels, result.damping, result.frequency, strict=True)}
     for label, (damping, frequency) in DYNAMIC[point].items():

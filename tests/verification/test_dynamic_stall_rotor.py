@@ -45,17 +45,13 @@ from rotorelastic.aero.dynamic_stall import (
 from rotorelastic.config import build_blade, load_case_data
 from rotorelastic.errors import InputError
 from rotorelastic.inflow.drees import Drees
+from rotorelastic.response.equilibrium import periodic_equilibrium
+from rotorelastic.response.unsteady import dynamic_stall_option, unsteady_equilibrium
 from rotorelastic.rotor import Controls, Flight, build_rotor
 from rotorelastic.rotor.unsteady import UnsteadyAero, periodic_states, stall_march, unsteady_loads
 from rotorelastic.stability.analysis import floquet_stability
-from rotorelastic.stability.equilibrium import periodic_equilibrium
 from rotorelastic.stability.linearize import select_modes
-from rotorelastic.stability.unsteady import (
-    dynamic_stall_option,
-    linearize_unsteady,
-    unsteady_equilibrium,
-    unsteady_jacobian,
-)
+from rotorelastic.stability.unsteady import linearize_unsteady, unsteady_jacobian
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "dynamic_stall"
 ANGLES = np.arange(-180.0, 180.01, 0.5)
@@ -358,28 +354,22 @@ MODEL_ROTOR_LAG = {
 @pytest.mark.slow
 @pytest.mark.parametrize("ct_sigma", sorted(MODEL_ROTOR_LAG))
 def test_model_rotor_lag_damping_with_dynamic_stall(ct_sigma):
-    from rotorelastic.stability.equilibrium import analyse
-    from rotorelastic.stability.trimmed import trimmed_equilibrium
-    from rotorelastic.stability.unsteady import (
-        analyse_unsteady,
-        dynamic_stall_trim,
-        unsteady_option,
-        unsteady_trim,
-    )
+    from rotorelastic.models import FlightCondition, Models
+    from rotorelastic.stability import analyse
     from rotorelastic.trim import PropulsiveTrim, trim
 
     rotor, vehicle = _preset_rotor("model_rotor", stalled_naca0012())
-    target = PropulsiveTrim(vehicle, ct_sigma)
-    qs = trimmed_equilibrium(trim(rotor, 0.35, target))
-    lag_qs = analyse(rotor, qs)[1].lag_damping
-    lb = unsteady_option(rotor)
-    ut = unsteady_trim(rotor, lb, 0.35, target)
-    lag_lb = analyse_unsteady(rotor, lb, trimmed_equilibrium(ut.solution))[1].lag_damping
-    dt = dynamic_stall_trim(rotor, 0.35, target)
-    ds = dynamic_stall_option(rotor)
-    _, res, ueq = analyse_unsteady(rotor, ds, trimmed_equilibrium(dt.solution))
+    target = PropulsiveTrim(vehicle)
+    condition = FlightCondition(0.35, ct_sigma)
+    qs = trim(rotor, condition, target).equilibrium
+    lag_qs = analyse(rotor, qs, Models()).lag_damping
+    ut = trim(rotor, condition, target, Models(aero="unsteady"))
+    lag_lb = analyse(rotor, ut).lag_damping
+    dt = trim(rotor, condition, target, Models(aero="dynamic-stall"))
+    p = analyse(rotor, dt)
+    res, ueq = p.result, p.equilibrium
     assert ueq.stall is not None and ueq.stall.revolutions <= 6
-    assert dt.iterations <= 20  # measured 16 at both thrusts
+    assert dt.outer.iterations <= 20  # measured 16 at both thrusts
     # the iteration stops at a trim change of 1e-6 rad; the pins are of the same path,
     # reproducible to round-off
     for got, pinned in zip((lag_qs, lag_lb, res.lag_damping), MODEL_ROTOR_LAG[ct_sigma],
@@ -399,11 +389,12 @@ def test_model_rotor_lag_damping_with_dynamic_stall(ct_sigma):
     "quasi-steady trim itself leaves the +-25 deg collective"))
 def test_full_scale_dynamic_stall_trim_with_the_full_mach_table():
     from rotorelastic.errors import SolutionError
-    from rotorelastic.stability.unsteady import dynamic_stall_trim
-    from rotorelastic.trim import PropulsiveTrim
+    from rotorelastic.models import FlightCondition, Models
+    from rotorelastic.trim import PropulsiveTrim, trim
 
     rotor, vehicle = _preset_rotor("fullscale_rotor", stalled_naca0012())
     try:
-        dynamic_stall_trim(rotor, 0.35, PropulsiveTrim(vehicle, 0.08))
+        trim(rotor, FlightCondition(0.35, 0.08), PropulsiveTrim(vehicle),
+             Models(aero="dynamic-stall"))
     except SolutionError as err:
         pytest.fail(f"did not settle: {err}")

@@ -43,7 +43,7 @@ from rotorelastic.stability.multiblade import (
     quasi_steady_inflow,
 )
 from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.study.advance import stability_rotor
 
 
 @pytest.fixture(scope="module")

@@ -30,9 +30,9 @@ from rotorelastic.inflow.dynamic import (
     peters_he_states,
     peters_he_steady_state,
 )
-from rotorelastic.study.analyses import stability_rotor
-from rotorelastic.trim import PropulsiveTrim, WindTunnelTrim
+from rotorelastic.study.advance import stability_rotor
 from rotorelastic.trim.finite_state import generalized_loads, peters_he_trim
+from rotorelastic.trim.solver import PropulsiveTarget, WindTunnelTarget
 
 
 @pytest.mark.parametrize("ct", [0.002, 0.006, 0.01])
@@ -64,9 +64,9 @@ def model():
 @pytest.mark.parametrize("mu", [0.0, 0.2])
 def test_fixed_point_is_the_inflow_of_its_own_loads(model, mu):
     rotor, vehicle = model
-    target = WindTunnelTrim(0.08, 0.0) if mu == 0.0 else PropulsiveTrim(vehicle, 0.08)
-    ft = peters_he_trim(rotor, mu, target, harmonics=4, tol=1e-9)
-    sol = ft.solution
+    target = WindTunnelTarget(0.08, 0.0) if mu == 0.0 else PropulsiveTarget(vehicle, 0.08)
+    sol = peters_he_trim(rotor, mu, target, harmonics=4, tol=1e-9)
+    ft = sol.outer
     assert sol.converged
     states = ft.inflow.states
     tc, ts = generalized_loads(rotor, sol, states)

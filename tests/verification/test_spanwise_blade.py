@@ -24,10 +24,12 @@ from rotorelastic.beam.spanwise import ConcentratedMass, StructuralDamping
 from rotorelastic.config import load_case_data
 from rotorelastic.config.build import build_blade
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.models import FlightCondition
 from rotorelastic.modes import ModeKind, rotating_modes
 from rotorelastic.section import SectionMass, SectionProperties
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.stability import analyse
+from rotorelastic.study.advance import stability_rotor
+from rotorelastic.trim import PropulsiveTrim, trim
 
 UNIFORM = {"preset": "model_rotor"}
 
@@ -67,8 +69,10 @@ def test_identical_stations_give_the_uniform_frequencies(cases):
 
 def test_identical_stations_give_the_uniform_hover_stability(cases):
     points = [
-        trimmed_stability(stability_rotor(c), build_vehicle(c), c.flight.ct_sigma, 0.0)
+        analyse(rotor, trim(rotor, FlightCondition(0.0, c.flight.ct_sigma),
+                            PropulsiveTrim(build_vehicle(c))))
         for c in cases
+        for rotor in (stability_rotor(c),)
     ]
     assert abs(points[1].lag_damping - points[0].lag_damping) < 1e-10
     assert abs(points[1].lag_frequency - points[0].lag_frequency) < 1e-10
@@ -134,8 +138,10 @@ def test_modal_lag_damping_raises_the_trimmed_hover_lag_damping(cases):
     system, not zeta omega. Held to the measured value within 2 %."""
     uniform, _ = cases
     base, extra = (
-        trimmed_stability(stability_rotor(c), build_vehicle(c), c.flight.ct_sigma, 0.0)
+        analyse(rotor, trim(rotor, FlightCondition(0.0, c.flight.ct_sigma),
+                            PropulsiveTrim(build_vehicle(c))))
         for c in (uniform, load_case_data(DAMPED))
+        for rotor in (stability_rotor(c),)
     )
     added = extra.lag_damping - base.lag_damping
     assert abs(added / 0.00784 - 1) < 0.02, added

@@ -32,7 +32,9 @@ from rotorelastic.aero import LeishmanBeddoes
 from rotorelastic.config import load_case_data, override
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
+from rotorelastic.models import FlightCondition
 from rotorelastic.rotor.jacobian import structural_tangents, tangent_jacobian
+from rotorelastic.stability import analyse
 from rotorelastic.stability.analysis import StabilityMethod
 from rotorelastic.stability.contributions import (
     GROUPS,
@@ -47,8 +49,8 @@ from rotorelastic.stability.contributions import (
 )
 from rotorelastic.stability.floquet import transition_matrix_magnus
 from rotorelastic.stability.linearize import system_from_matrices
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.study.advance import stability_rotor
+from rotorelastic.trim import PropulsiveTrim, trim
 
 FLOQUET, CONSTANT = StabilityMethod.FLOQUET, StabilityMethod.CONSTANT
 
@@ -58,7 +60,8 @@ def model_rotor():
     case = load_case_data({"preset": "model_rotor"})
     rotor = stability_rotor(case, None)
     vehicle = build_vehicle(case)
-    points = {mu: trimmed_stability(rotor, vehicle, case.flight.ct_sigma, mu)
+    points = {mu: analyse(rotor, trim(rotor, FlightCondition(mu, case.flight.ct_sigma),
+                                      PropulsiveTrim(vehicle)))
               for mu in (0.0, 0.35)}
     groups = {mu: term_groups(rotor, p.equilibrium) for mu, p in points.items()}
     return rotor, points, groups
@@ -249,7 +252,8 @@ def test_groups_with_modal_axial_dof():
     data = override({"preset": "model_rotor"}, "rotor.axial", "modal")
     case = load_case_data(data)
     rotor = stability_rotor(case, None)
-    point = trimmed_stability(rotor, build_vehicle(case), case.flight.ct_sigma, 0.0)
+    point = analyse(rotor, trim(rotor, FlightCondition(0.0, case.flight.ct_sigma),
+                                PropulsiveTrim(build_vehicle(case))))
     g = term_groups(rotor, point.equilibrium)
     a = point.system.matrices
     np.testing.assert_allclose(g.matrices(), a, rtol=0, atol=1e-12 * np.abs(a).max())

@@ -17,13 +17,13 @@ from scipy.integrate import solve_ivp
 
 from rotorelastic.config import build_blade, load_case_data
 from rotorelastic.inflow.drees import Drees
+from rotorelastic.response.equilibrium import periodic_equilibrium
 from rotorelastic.rotor import Controls, Flight, build_rotor
 from rotorelastic.stability.analysis import (
     Integrator,
     constant_coefficient_stability,
     floquet_stability,
 )
-from rotorelastic.stability.equilibrium import periodic_equilibrium
 from rotorelastic.stability.floquet import transition_matrix_magnus
 from rotorelastic.stability.linearize import linearize, select_modes
 

@@ -12,9 +12,9 @@ import pytest
 from rotorelastic.config import build_blade, load_case_data
 from rotorelastic.inflow.drees import Drees
 from rotorelastic.modes import ModeKind
+from rotorelastic.response.equilibrium import periodic_equilibrium
 from rotorelastic.rotor import Controls, Flight, build_rotor, modal_jacobian
 from rotorelastic.stability.analysis import floquet_stability
-from rotorelastic.stability.equilibrium import periodic_equilibrium
 from rotorelastic.stability.linearize import (
     Linearization,
     ModeCounts,

@@ -34,8 +34,10 @@ from margins import within
 
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.models import FlightCondition
 from rotorelastic.modes import ModeKind
 from rotorelastic.section import ShearModel
+from rotorelastic.stability import analyse
 from rotorelastic.stability.analysis import (
     StabilityMethod,
     constant_coefficient_stability,
@@ -62,9 +64,9 @@ from rotorelastic.stability.sensitivity import (
     standard_parameters,
     system_derivative,
 )
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
+from rotorelastic.study.advance import stability_rotor
 from rotorelastic.threads import one_blas_thread
+from rotorelastic.trim import PropulsiveTrim, trim
 
 RELATIVE = 1e-4
 FLOOR = 1e-7  # /rev on scale * d/dp: over three times the measured scatter (docstring)
@@ -73,12 +75,16 @@ EA_FLOOR = 3e-8  # /rev: EA's own check (test_extension_stiffness_sensitivity_re
 STEPS = np.arange(1, 9) * 0.5e-3  # of the parameter's scale, each taken +-
 
 
+def _trimmed_point(rotor, vehicle):
+    return analyse(rotor, trim(rotor, FlightCondition(MU, CT_SIGMA), PropulsiveTrim(vehicle)))
+
+
 @pytest.fixture(scope="module")
 def point():
     case = load_case_data({"preset": "model_rotor"})
     rotor = stability_rotor(case, ShearModel(case.shear))
     vehicle = build_vehicle(case)
-    pt = one_blas_thread(trimmed_stability)(rotor, vehicle, CT_SIGMA, MU)
+    pt = one_blas_thread(_trimmed_point)(rotor, vehicle)
     return rotor, vehicle, pt
 
 
@@ -291,8 +297,8 @@ def test_retrimmed_sensitivity_converges_with_step(point):
     equilibrium moves with the Lock number)."""
     rotor, vehicle, pt = point
     p = [LockNumber()]
-    a = retrimmed_sensitivity(rotor, vehicle, CT_SIGMA, MU, pt, p, relative_step=2e-3)
-    b = retrimmed_sensitivity(rotor, vehicle, CT_SIGMA, MU, pt, p, relative_step=1e-3)
+    a = retrimmed_sensitivity(rotor, pt, p, relative_step=2e-3)
+    b = retrimmed_sensitivity(rotor, pt, p, relative_step=1e-3)
     lag = pt.result.index("lag 1")
     assert a.held is Held.TRIM
     assert a.d_damping[0, lag] == pytest.approx(b.d_damping[0, lag], rel=1e-3)

@@ -260,24 +260,26 @@ def test_fields_element_by_element_are_the_dense_map(blade):
 
 
 def test_warm_started_trim_is_the_cold_trim():
-    """A trim started from a neighbour's restart (``trim(..., warm_start=)``) converges to
+    """A trim started from a neighbour's restart (``newton_trim(..., warm_start=)``) converges to
     the cold trim's variables to the trim tolerance, with fewer blade responses; a restart
     of another time mesh is not used."""
     from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.models import FlightCondition
     from rotorelastic.response.timefe import TimeMesh
-    from rotorelastic.study.analyses import stability_rotor
+    from rotorelastic.study.advance import stability_rotor
     from rotorelastic.trim import PropulsiveTrim, trim
-    from rotorelastic.trim.solver import TrimSettings
+    from rotorelastic.trim.solver import PropulsiveTarget, TrimSettings, newton_trim
 
     case = load_case_data({"preset": "model_rotor"})
     rotor, vehicle = stability_rotor(case), build_vehicle(case)
-    first = trim(rotor, 0.2, PropulsiveTrim(vehicle, 0.08))
+    first = trim(rotor, FlightCondition(0.2, 0.08), PropulsiveTrim(vehicle))
     assert first.restart is not None
-    cold = trim(rotor, 0.2, PropulsiveTrim(vehicle, 0.082))
-    warm = trim(rotor, 0.2, PropulsiveTrim(vehicle, 0.082), warm_start=first)
+    cold = trim(rotor, FlightCondition(0.2, 0.082), PropulsiveTrim(vehicle))
+    warm = newton_trim(rotor, 0.2, PropulsiveTarget(vehicle, 0.082), warm_start=first)
     assert warm.converged and warm.response_evaluations < cold.response_evaluations
     np.testing.assert_allclose(warm.variable_history[-1], cold.variable_history[-1], rtol=0,
                                atol=1e-7)
     other = TrimSettings(mesh=TimeMesh(elements=8))
-    ignored = trim(rotor, 0.2, PropulsiveTrim(vehicle, 0.082), other, warm_start=first)
+    ignored = newton_trim(rotor, 0.2, PropulsiveTarget(vehicle, 0.082), other,
+                          warm_start=first)
     assert ignored.converged

@@ -1,4 +1,5 @@
-"""Stability about the propulsively trimmed equilibrium (``stability.trimmed``).
+"""Stability about the propulsively trimmed equilibrium (``stability.analyse`` of a
+``trim.trim`` solution).
 
 Checks against independent routes to the same equilibrium: the trimmed response must be
 the periodic solution of the blade equations at the trimmed controls and flight condition,
@@ -14,12 +15,13 @@ import pytest
 
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
+from rotorelastic.models import FlightCondition, Models
+from rotorelastic.response.equilibrium import periodic_equilibrium
+from rotorelastic.stability import analyse
 from rotorelastic.stability.analysis import floquet_stability
-from rotorelastic.stability.equilibrium import analyse, periodic_equilibrium
 from rotorelastic.stability.linearize import linearize
-from rotorelastic.stability.trimmed import trimmed_stability
-from rotorelastic.study.analyses import stability_rotor
-from rotorelastic.trim import TrimKind
+from rotorelastic.study.advance import stability_rotor
+from rotorelastic.trim import PropulsiveTrim, TrimKind, trim
 
 
 @pytest.fixture(scope="module")
@@ -30,13 +32,13 @@ def model():
 
 def test_hover_trim_is_the_periodic_response_at_its_controls(model):
     rotor, vehicle, cts = model
-    ours = trimmed_stability(rotor, vehicle, cts, 0.0)
+    ours = analyse(rotor, trim(rotor, FlightCondition(0.0, cts), PropulsiveTrim(vehicle)))
     tr = ours.trim
     assert tr.kind is TrimKind.WIND_TUNNEL and tr.shaft_tilt == 0.0
     h = tr.hub.coefficients
     weight = cts * rotor.solidity
     assert abs(h[2] - weight) <= 1e-7 * weight and np.abs(h[3:5]).max() <= 1e-7 * weight
-    _, ref = analyse(rotor, periodic_equilibrium(rotor, tr.controls, tr.flight))
+    ref = analyse(rotor, periodic_equilibrium(rotor, tr.controls, tr.flight), Models()).result
     # the same equilibrium to the time-FE tolerance (1e-9 relative)
     assert abs(ours.lag_damping - ref.lag_damping) < 1e-6
     assert abs(ours.lag_damping - 0.0360) < 5e-4  # docs/validation.md hover value
@@ -45,7 +47,7 @@ def test_hover_trim_is_the_periodic_response_at_its_controls(model):
 @pytest.mark.slow
 def test_forward_flight_modes_are_those_of_the_trimmed_response(model):
     rotor, vehicle, cts = model
-    point = trimmed_stability(rotor, vehicle, cts, 0.3)
+    point = analyse(rotor, trim(rotor, FlightCondition(0.3, cts), PropulsiveTrim(vehicle)))
     tr = point.trim
     assert tr.kind is TrimKind.PROPULSIVE and tr.converged
     assert np.abs(tr.residual).max() <= 1e-7  # six vehicle equations + inflow thrust

@@ -30,17 +30,13 @@ import numpy as np
 import pytest
 
 from rotorelastic.config import build_blade, load_case_data
+from rotorelastic.models import FlightCondition, Models
 from rotorelastic.response.timefe import periodic_response
+from rotorelastic.response.unsteady import unsteady_equilibrium, unsteady_option
 from rotorelastic.rotor import build_rotor, modal_force
-from rotorelastic.stability.equilibrium import analyse, drag_shaft_tilt
+from rotorelastic.stability import analyse
 from rotorelastic.stability.linearize import select_modes, tangent_jacobian
-from rotorelastic.stability.trimmed import trimmed_equilibrium
-from rotorelastic.stability.unsteady import (
-    analyse_unsteady,
-    unsteady_equilibrium,
-    unsteady_option,
-)
-from rotorelastic.trim import WindTunnelTrim, trim
+from rotorelastic.trim import WindTunnelTrim, drag_shaft_tilt, trim
 
 pytestmark = pytest.mark.slow
 
@@ -64,7 +60,7 @@ def setup():
 
 def _trimmed(rotor, cfg, ct_sigma):
     tilt = drag_shaft_tilt(MU, ct_sigma * rotor.solidity, cfg.vehicle.flat_plate_area)
-    return trimmed_equilibrium(trim(rotor, MU, WindTunnelTrim(ct_sigma, tilt)))
+    return trim(rotor, FlightCondition(MU, ct_sigma), WindTunnelTrim(tilt)).equilibrium
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +75,7 @@ def heavy(setup):
 def _own_equations(rotor, aero, ueq):
     """The time-FE force of the equations ``ueq`` solves: quasi-steady plus the load
     correction of its own motion (``stability.unsteady``, step 2)."""
-    from rotorelastic.stability.unsteady import _states_for, _trig
+    from rotorelastic.response.unsteady import _states_for, _trig
 
     _, ev = _states_for(rotor, aero, ueq.controls, ueq.flight, ueq.psi, ueq.response)
     correction = _trig(ev.residual - ev.quasi_steady_residual)
@@ -126,13 +122,12 @@ def test_no_floor_from_the_discontinuity(heavy):
 
 def test_fig14_lag_damping_continues_smoothly_to_the_heaviest_point(setup):
     rotor, cfg = setup
-    aero = unsteady_option(rotor)
     cts = (0.06, 0.07, 0.08, 0.09, 0.10)
     lag_qs, lag_us = [], []
     for c in cts:
         eq = _trimmed(rotor, cfg, c)
-        lag_qs.append(analyse(rotor, eq)[1].lag_damping)
-        lag_us.append(analyse_unsteady(rotor, aero, eq)[1].lag_damping)
+        lag_qs.append(analyse(rotor, eq, Models()).lag_damping)
+        lag_us.append(analyse(rotor, eq, Models(aero="unsteady")).lag_damping)
     lag_qs, lag_us = np.array(lag_qs), np.array(lag_us)
     # measured (1/rev): QS 0.033971 0.032932 0.032842 0.033327 0.034157,
     # unsteady 0.031408 0.031002 0.031432 0.032391 0.033688 (the nested iteration gave

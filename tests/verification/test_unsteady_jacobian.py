@@ -15,8 +15,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).parents[1] / "validation"))
 from test_unsteady_rotor import _condition, _rotor
 
+from rotorelastic.response.unsteady import unsteady_option
 from rotorelastic.rotor.unsteady import periodic_states, unsteady_loads
-from rotorelastic.stability.unsteady import unsteady_jacobian, unsteady_option
+from rotorelastic.stability.unsteady import unsteady_jacobian
 
 
 def test_tangent_unsteady_jacobian_matches_residual_differences():

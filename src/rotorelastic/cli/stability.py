@@ -48,7 +48,7 @@ def _zero_thrust_in_hover_only(cts: np.ndarray, mus: np.ndarray, trim_kind: str,
                                text: str | None) -> None:
     """C_T/sigma = 0 (flat pitch) is a hover or wind-tunnel point: a propulsive trim in
     forward flight needs the thrust that carries the weight. Checked before any point."""
-    from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO
+    from rotorelastic.models import HOVER_ADVANCE_RATIO
 
     if (trim_kind == str(TrimChoice.PROPULSIVE) and cts.min() <= 0.0
             and mus.max() >= HOVER_ADVANCE_RATIO):
@@ -87,7 +87,7 @@ def _zero_thrust_with_momentum_inflow_only(cts: np.ndarray, mus: np.ndarray, cfg
                                            text: str | None) -> None:
     """Pitt-Peters and Peters-He inflow (steady or dynamic) have no mass flow at zero
     thrust in hover: refused before any point, naming the option."""
-    from rotorelastic.stability.trimmed import HOVER_ADVANCE_RATIO
+    from rotorelastic.models import HOVER_ADVANCE_RATIO
 
     if cts.min() > 0.0 or mus.min() >= HOVER_ADVANCE_RATIO:
         return

@@ -193,11 +193,12 @@ class SteadyInflow(enum.Enum):
 
     def model(self) -> Drees | UniformMomentum | PittPetersSteady:
         """The inflow object of this choice (not for Peters–He: see
-        ``trim.finite_state.trim_with_inflow``)."""
+        ``trim.trim`` with ``Models(inflow="peters-he")``)."""
         if self is SteadyInflow.PETERS_HE:
             raise InputError("inflow", self.value,
                              "drees, uniform or pitt-peters as a trim's inflow model; "
-                             "Peters–He iterates trims (trim.finite_state.trim_with_inflow)")
+                             "Peters–He iterates trims (trim.trim with the Peters–He "
+                             "inflow of Models)")
         if self is SteadyInflow.UNIFORM:
             return UniformMomentum()
         if self is SteadyInflow.PITT_PETERS:

@@ -74,7 +74,7 @@ class UnsteadyEquilibrium:
     Attributes
     ----------
     controls, flight
-        As :class:`~rotorelastic.stability.equilibrium.Equilibrium`.
+        As :class:`~rotorelastic.response.equilibrium.Equilibrium`.
     response : PeriodicSolution
         Modal coordinates r0(psi); its ``residual_history`` holds the time-FE residual
         (infinity norm) of the unsteady equations at each iterate, its

@@ -22,7 +22,7 @@ same kernels in the same order on the state alone:
 The root loads by force summation (:meth:`CompiledModalForce.root_loads`, the trim's hub
 loads, ``rotor.model.modal_root_loads``) take steps 1–3 with the accelerations (the axial
 DOF's rates and accelerations by central differences along the local motion) and sum the
-loads with ``rotor.model.summed_root_loads``.
+loads with the rotor model's force summation (``rotor.model.summed_root_loads``, passed in).
 
 The results are the general path's to round-off (the sums of the projection in another
 order; ``tests/verification/test_compiled_residual.py``). It serves where all those
@@ -33,6 +33,9 @@ path.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -65,9 +68,8 @@ class CompiledModalForce:
     takes the general path).
     """
 
-    def __init__(self, rotor, controls, flight, load_slots: NDArray):
-        from rotorelastic.rotor.model import TipLoss, tip_loss_factor
-
+    def __init__(self, rotor, controls, flight, load_slots: NDArray, tip: NDArray | None,
+                 summation: Callable[..., Any]):
         check_flight(flight.advance_ratio, flight.shaft_tilt, rotor.speed_of_sound)
         self.rotor, self.controls, self.flight = rotor, controls, flight
         beam = rotor.beam
@@ -89,8 +91,8 @@ class CompiledModalForce:
         # root springs k_s q and dampers C_s q' of the residual, projected on the basis
         self.spring_map = None if springs is None else springs[:, None] * phi
         self.damper_map = None if damping is None else np.ascontiguousarray(damping.T @ phi)
-        tip = (tip_loss_factor(rotor, flight) if rotor.tip_loss is TipLoss.PRANDTL
-               else np.ones(self.stations))
+        tip = np.ones(self.stations) if tip is None else tip
+        self.summation = summation
         self.loads = _aero_kernel.CompiledLoads(rotor, flight, tip, load_slots)
         self.zero_row = np.zeros((1, _NF))
         self._instants: dict[bytes, dict[str, NDArray]] = {}
@@ -219,8 +221,6 @@ class CompiledModalForce:
         """``rotor.model.root_loads`` of the state that ``expand`` gives from r, r', r''
         at ``psi`` (the force summation, its quasi-steady loads), or None where the
         kernels do not serve."""
-        from rotorelastic.rotor.model import summed_root_loads
-
         psi = np.atleast_1d(np.asarray(psi, dtype=float))
         r, rd, rdd = np.atleast_2d(r), np.atleast_2d(rd), np.atleast_2d(rdd)
         nq = len(psi)
@@ -242,15 +242,19 @@ class CompiledModalForce:
         disp, vel, acc = (x[:, :3].reshape(*shape, 3) for x in (s, sd, sdd))
         pitch = kin[_aero_kernel.KINEMATICS.index("pitch")].reshape(shape)
         moment = out[_aero_kernel.LOADS.index("moment")].reshape(shape)
-        return summed_root_loads(rotor, psi, disp, vel, acc, rot.reshape(*shape, 3, 3), pitch,
+        return self.summation(rotor, psi, disp, vel, acc, rot.reshape(*shape, 3, 3), pitch,
                                  f_rot.reshape(*shape, 3), moment)
 
 
-def compiled_modal_force(rotor, controls, flight, load_slots: NDArray):
-    """A :class:`CompiledModalForce` where its path applies (see the module), else None."""
-    from rotorelastic.rotor.model import AxialTreatment
+def compiled_modal_force(rotor, controls, flight, load_slots: NDArray, *, condensed: bool,
+                         tip: NDArray | None, summation: Callable[..., Any]):
+    """A :class:`CompiledModalForce` where its path applies (see the module), else None.
 
-    if (type(rotor.aero) is not QuasiSteady
-            or rotor.axial_treatment is not AxialTreatment.CONDENSED or rotor.beam.n_points):
+    The rotor model supplies what this module does not import from it (so that the two
+    import one way): whether its axial DOF are condensed, the tip-loss factor at the Gauss
+    points (None: no tip loss) and its force summation over them
+    (``rotor.model.compiled_force``).
+    """
+    if type(rotor.aero) is not QuasiSteady or not condensed or rotor.beam.n_points:
         return None
-    return CompiledModalForce(rotor, controls, flight, load_slots)
+    return CompiledModalForce(rotor, controls, flight, load_slots, tip, summation)

@@ -870,7 +870,7 @@ def modal_force(
     the arrays of the rotor, the condition and the instants formed once
     (``rotor._compiled_residual``); the same g to round-off.
     """
-    fast = _compiled_residual.compiled_modal_force(rotor, controls, flight, _LOAD_SLOTS)
+    fast = compiled_force(rotor, controls, flight)
 
     def g(psi: NDArray, r: NDArray, rd: NDArray) -> NDArray:
         if fast is not None:
@@ -962,6 +962,17 @@ def root_loads(
     return root
 
 
+def compiled_force(rotor: RotorModel, controls: Controls, flight: Flight,
+                   load_slots: NDArray | None = None):
+    """The compiled modal force of ``rotor._compiled_residual`` where it serves the rotor
+    (quasi-steady loads, condensed axial DOF, no concentrated masses), else None."""
+    tip = tip_loss_factor(rotor, flight) if rotor.tip_loss is TipLoss.PRANDTL else None
+    return _compiled_residual.compiled_modal_force(
+        rotor, controls, flight, _LOAD_SLOTS if load_slots is None else load_slots,
+        condensed=rotor.axial_treatment is AxialTreatment.CONDENSED, tip=tip,
+        summation=summed_root_loads)
+
+
 def summed_root_loads(rotor: RotorModel, psi: NDArray, displacement: NDArray,
                       velocity: NDArray, acceleration: NDArray, slope_rotation: NDArray,
                       pitch: NDArray, force_rotating: NDArray, moment: NDArray) -> RootLoads:
@@ -1010,7 +1021,7 @@ def modal_root_loads(rotor: RotorModel, controls: Controls, flight: Flight, psi:
     """:func:`root_loads` of the state :func:`expand` gives from modal coordinates with
     accelerations (quasi-steady loads): through the compiled kernels alone where they
     serve (``rotor._compiled_residual``), the same loads to round-off."""
-    fast = _compiled_residual.compiled_modal_force(rotor, controls, flight, _LOAD_SLOTS)
+    fast = compiled_force(rotor, controls, flight)
     if fast is not None:
         out = fast.root_loads(psi, r, rd, rdd)
         if out is not None:

@@ -303,7 +303,7 @@ def term_groups(rotor: RotorModel, equilibrium: Equilibrium, samples: int = 72) 
     equilibrium : Equilibrium
         The periodic equilibrium (from a trim or ``periodic_equilibrium``).
     samples : int
-        Equally spaced azimuths per rev (as ``linearize``; 72 in ``trimmed_stability``).
+        Equally spaced azimuths per rev (as ``linearize``; 72 in ``stability.analyse``).
 
     Returns
     -------
@@ -646,7 +646,7 @@ def damping_contributions(
         periodic-coefficient term); ``CONSTANT``: Euler identity of the averaged system
         (residual: round-off).
     samples : int
-        Azimuths per rev (even for Floquet; 72 as ``trimmed_stability``).
+        Azimuths per rev (even for Floquet; 72 as ``stability.analyse``).
     groups : TermGroups, optional
         The split of the same equilibrium's equations, if already formed
         (:func:`term_groups`), e.g. to compare methods without re-forming it.

@@ -791,7 +791,7 @@ def stability_sensitivity(
     equilibrium : Equilibrium
         Its periodic equilibrium (held fixed).
     system : PeriodicLinearSystem
-        The linearization about it (``stability.equilibrium.analyse`` or a
+        The linearization about it (``stability.analyse``'s ``system`` or a
         ``TrimmedStability.system``).
     result : StabilityResult
         Its modes, Floquet (fourth-order Magnus, the default steps: half the samples) or

@@ -116,7 +116,7 @@ def _stability_report(data: Mapping[str, xr.Dataset], figures: dict[str, FigureS
               "Each point: the Table 1 helicopter trimmed in level flight (six equilibrium "
               "equations with the blade response, `trim.trim`; hover: thrust trim at zero tilt), "
               "then Floquet on the linearized equations about the trimmed response "
-              "(`stability.trimmed.trimmed_stability`), model rotor, 8 modes, quasi-steady "
+              "(`trim.trim` and `stability.analyse`), model rotor, 8 modes, quasi-steady "
               "aerodynamics, C_T/sigma = 0.08; run by the sweep engine "
               "(`analysis: stability`). Lag damping per rev, positive = stable."]
     figs: list[tuple[str, tuple[str, ...], str]] = [

@@ -355,7 +355,8 @@ class AeroSeries:
     @property
     def method(self) -> str:
         """The series' method in words: trim, section loads, inflow of the stability."""
-        loads = ("Leishman-Beddoes attached-flow loads, in the trim (`unsteady_trim`) and "
+        loads = ("Leishman-Beddoes attached-flow loads, in the trim (`trim.trim` with "
+                 "unsteady models) and "
                  "with their circulatory states in the Floquet system"
                  if self.aero is Aerodynamics.UNSTEADY else "quasi-steady loads")
         inflow = ("the four blades and the Pitt-Peters inflow states as one multiblade "
