@@ -58,6 +58,7 @@ nav:
       - Modes: api/modes.md
       - Aerodynamics: api/aero.md
       - Rotor: api/rotor.md
+      - Models: api/models.md
       - Response and trim: api/trim.md
       - Stability: api/stability.md
       - Study: api/study.md

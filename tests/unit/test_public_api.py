@@ -75,3 +75,39 @@ def test_the_report_is_built_in_study_without_files():
     assert report.figures["fig5_pitch_lag.png"].kind is FigureKind.DAMPING
     np.testing.assert_array_equal(
         report.figures["fig5_pitch_lag.png"].data["symmetric b"][1], [0.04, 0.03])
+
+
+def test_the_package_page_documents_every_public_name():
+    """docs/api/package.md has a section and a reference for every top-level name (the
+    names load lazily, so ``::: rotorelastic`` alone documented none of them)."""
+    from pathlib import Path
+
+    page = (Path(__file__).parents[2] / "docs" / "api" / "package.md").read_text()
+    for name, where in rotorelastic._PUBLIC.items():
+        module, _, attr = where.partition(":")
+        assert f"## `{name}`" in page and f"::: {module}.{attr or name}" in page, name
+
+
+REMOVED = {
+    "rotorelastic": ["trimmed_stability", "dynamic_inflow_stability"],
+    "rotorelastic.stability": ["trimmed_stability", "dynamic_inflow_stability",
+                               "floquet_stability", "constant_coefficient_stability"],
+    "rotorelastic.stability.multiblade": ["dynamic_inflow_stability"],
+    "rotorelastic.stability.unsteady": ["unsteady_trim", "dynamic_stall_trim",
+                                        "analyse_unsteady", "unsteady_equilibrium"],
+    "rotorelastic.trim.finite_state": ["trim_with_inflow", "FiniteStateTrim"],
+}
+
+
+@pytest.mark.parametrize("module", sorted(REMOVED))
+def test_the_old_trim_and_stability_entry_points_are_gone(module):
+    """One trim (``trim.trim``) and one stability verb (``stability.analyse``): the
+    entry points they replaced are removed, not aliased."""
+    package = importlib.import_module(module)
+    for name in REMOVED[module]:
+        assert name not in getattr(package, "__all__", []), f"{module}.{name}"
+        if module != "rotorelastic":
+            assert not hasattr(package, name), f"{module}.{name}"
+    for gone in ("rotorelastic.stability.trimmed", "rotorelastic.stability.equilibrium"):
+        with pytest.raises(ModuleNotFoundError):
+            importlib.import_module(gone)
