@@ -62,3 +62,4 @@ nav:
       - Response and trim: api/trim.md
       - Stability: api/stability.md
       - Study: api/study.md
+      - Figures: api/plots.md

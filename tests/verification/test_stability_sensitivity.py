@@ -295,7 +295,7 @@ def test_retrimmed_sensitivity_converges_with_step(point):
     """Total derivative with the trim re-solved: differences at two steps agree (the trim
     converges to far below the change), and it differs from the frozen one (the
     equilibrium moves with the Lock number)."""
-    rotor, vehicle, pt = point
+    rotor, _, pt = point
     p = [LockNumber()]
     a = retrimmed_sensitivity(rotor, pt, p, relative_step=2e-3)
     b = retrimmed_sensitivity(rotor, pt, p, relative_step=1e-3)

@@ -200,9 +200,9 @@ def fanplot(
     check_finite(doc, "fan plot")
     if plot is not None:
         from rotorelastic.plots import save_figure
-        from rotorelastic.plots.modes import fan_diagram
+        from rotorelastic.plots.modes import fan_plot_figure
 
-        figure = fan_diagram(fan)
+        figure = fan_plot_figure(fan)
         write_atomically(plot, lambda tmp: save_figure(figure, tmp))
     if json_out:
         typer.echo(json.dumps(doc, indent=2))

@@ -11,7 +11,20 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
-__all__ = ["save_figure"]
+__all__ = ["damping_plot", "fan_plot_figure", "save_figure"]
+
+
+def __getattr__(name: str):
+    # the figures load their stage on first use (``import rotorelastic.plots`` stays light)
+    if name == "damping_plot":
+        from rotorelastic.plots.stability import damping_plot
+
+        return damping_plot
+    if name == "fan_plot_figure":
+        from rotorelastic.plots.modes import fan_plot_figure
+
+        return fan_plot_figure
+    raise AttributeError(f"module 'rotorelastic.plots' has no attribute {name!r}")
 
 
 def save_figure(figure: Figure, path: str | Path) -> Path:

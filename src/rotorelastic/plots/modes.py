@@ -15,7 +15,7 @@ _COLOURS = {
 }
 
 
-def fan_diagram(fan: FanPlot, max_harmonic: int | None = None) -> Figure:
+def fan_plot_figure(fan: FanPlot, max_harmonic: int | None = None) -> Figure:
     """Frequencies (Hz) against rotor speed (rpm) with the 1/rev .. n/rev lines."""
     rpm = np.asarray(fan.rpm)
     hz = np.asarray(fan.frequency_hz)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from matplotlib.figure import Figure
 
-from rotorelastic.plots.modes import fan_diagram
+from rotorelastic.plots.modes import fan_plot_figure
 from rotorelastic.plots.section import shear_factor_bars
 from rotorelastic.plots.stability import damping_plot, error_bars
 from rotorelastic.study.report import FigureKind, FigureSpec
@@ -20,4 +20,4 @@ def report_figure(spec: FigureSpec) -> Figure:
         return error_bars(spec.data, title=spec.title)
     if spec.kind is FigureKind.SHEAR_FACTORS:
         return shear_factor_bars(spec.data)
-    return fan_diagram(spec.data)
+    return fan_plot_figure(spec.data)

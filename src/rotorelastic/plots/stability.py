@@ -7,14 +7,32 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
+from rotorelastic.study.advance import StabilityPoint
+
+Series = Mapping[str, tuple[Sequence[float], Sequence[float]]]
+
+
+def sweep_series(points: Sequence[StabilityPoint]) -> dict[str, tuple[list[float], list[float]]]:
+    """The lag damping of a sweep's points against mu, one series per C_T/sigma (in the
+    points' order)."""
+    series: dict[str, tuple[list[float], list[float]]] = {}
+    for p in points:
+        mu, lag = series.setdefault(f"C_T/sigma = {p.ct_sigma:g}", ([], []))
+        mu.append(p.mu)
+        lag.append(p.lag_damping)
+    return series
+
 
 def damping_plot(
-    series: Mapping[str, tuple[Sequence[float], Sequence[float]]],
+    results: Sequence[StabilityPoint] | Series,
     xlabel: str = "advance ratio mu",
     ylabel: str = "lag damping (per rev, positive = stable)",
     title: str | None = None,
 ) -> Figure:
-    """Lines of damping against a sweep variable, one per named series."""
+    """Lag damping against a sweep variable: a sweep's points
+    (``study.advance_ratio_sweep``: one line per C_T/sigma against mu), or named series
+    of (x, damping)."""
+    series = results if isinstance(results, Mapping) else sweep_series(results)
     fig = Figure(figsize=(6.5, 4.5), layout="constrained", dpi=150)
     ax = fig.subplots()
     for name, (x, y) in series.items():
