@@ -13,6 +13,10 @@ markdown_extensions:
       permalink: true
   - pymdownx.arithmatex:
       generic: true
+  - pymdownx.superfences
+  - pymdownx.snippets:
+      base_path: ["."]
+      check_paths: true
 plugins:
   - search
   - mkdocstrings:
@@ -34,6 +38,7 @@ nav:
   - Case-file reference: case-file-reference.md
   - Presets: presets.md
   - Command line: cli.md
+  - Examples: examples.md
   - Theory:
       - The seed's equations: theory/equations.md
       - Section: theory/section.md

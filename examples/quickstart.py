@@ -26,7 +26,8 @@ for kind, f in zip(modes.kinds, modes.frequency_per_rev, strict=True):
 # 4. Hover, trimmed on a balance to the paper's C_T/sigma = 0.08 (collective for the
 #    thrust, cyclics for zero hub moments), with momentum inflow, by time finite elements.
 rotor = rel.build_rotor_model(case)
-hover = rel.trim_rotor(rotor, 0.0, rel.WindTunnelTrim(ct_sigma=case.flight.ct_sigma))
+hover = rel.trim_rotor(rotor, rel.FlightCondition(0.0, case.flight.ct_sigma),
+                       rel.WindTunnelTrim(), rel.case_models(case))
 tip = hover.response.tip(np.array([0.0]))
 print(f"hover C_T/sigma = {hover.hub.coefficients[2] / rotor.solidity:.4f} at "
       f"theta_0.75 = {np.rad2deg(hover.controls.collective):.2f} deg; tip flap "

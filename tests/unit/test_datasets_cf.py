@@ -38,3 +38,24 @@ def test_trim_dataset(tmp_path):
                  "--save", str(out)]) == 0
     with xr.open_dataset(out, engine="h5netcdf") as ds:
         assert _missing(ds) == []
+
+
+def test_stability_result_dataset():
+    """``stability.analyse(...).to_xarray()`` (and its result's): CF attributes, the
+    models and the trimmed condition recorded."""
+    from rotorelastic.config import build_rotor_model, load_case_data
+    from rotorelastic.config.vehicle import build_vehicle
+    from rotorelastic.models import FlightCondition, Models
+    from rotorelastic.stability import analyse
+    from rotorelastic.trim import PropulsiveTrim, trim
+
+    case = load_case_data({"preset": "model_rotor"})
+    rotor = build_rotor_model(case)
+    solution = trim(rotor, FlightCondition(0.2, 0.08), PropulsiveTrim(build_vehicle(case)))
+    point = analyse(rotor, solution, Models())
+    ds = point.to_xarray()
+    assert _missing(ds) == []
+    assert ds.attrs["advance_ratio"] == 0.2 and ds.attrs["trim"] == "propulsive"
+    assert "drees" in ds.attrs["models"]
+    lag = list(ds["label"].values).index("lag 1")
+    assert float(ds["damping"][lag]) == point.lag_damping

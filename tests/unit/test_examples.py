@@ -35,6 +35,10 @@ def test_walkthrough_results(capsys):
         case.flight.ct_sigma, abs=1e-6)
     points = g["points"]
     assert [p.mu for p in points] == [0.0, 0.1, 0.2, 0.3]
+    # the explicit verbs give the sweep's point at mu = 0.3: the same trim to its tolerance
+    # (the sweep's starts from mu = 0.2, the explicit one cold; converged trims differ by
+    # ~2e-9 in a damping at the trim tolerance 1e-9, test_damping_regression's docstring)
+    assert g["point"].lag_damping == pytest.approx(points[3].lag_damping, abs=1e-8)
     assert points[0].lag_damping == pytest.approx(PINNED["baseline@0.0"]["lag 1"][0], rel=1e-8)
     line = g["figure"].axes[0].lines[0]
     np.testing.assert_array_equal(line.get_ydata(), [p.lag_damping for p in points])

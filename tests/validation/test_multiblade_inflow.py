@@ -43,17 +43,16 @@ from rotorelastic.inflow.dynamic import (
     pitt_peters_perturbation,
     pitt_peters_steady,
 )
+from rotorelastic.models import Models
+from rotorelastic.response.equilibrium import periodic_equilibrium
 from rotorelastic.rotor import Controls, Flight, build_rotor
 from rotorelastic.rotor.inflow import inflow_coupling, inflow_linearization, steady_mass_flow
 from rotorelastic.section import SectionMass, SectionProperties
+from rotorelastic.stability import analyse
 from rotorelastic.stability.analysis import StabilityMethod
-from rotorelastic.stability.equilibrium import periodic_equilibrium
+from rotorelastic.stability.fixed_frame import inflow_blocks
 from rotorelastic.stability.linearize import linearize
-from rotorelastic.stability.multiblade import (
-    dynamic_inflow_stability,
-    multiblade_stability,
-    multiblade_system,
-)
+from rotorelastic.stability.multiblade import multiblade_stability, multiblade_system
 
 CHORD = 0.05
 LIFT_SLOPE = 2 * math.pi
@@ -101,8 +100,8 @@ def test_hover_roots_are_the_rigid_rotor_with_pitt_peters_inflow(gamma, nu, blad
     distances = []
     for ct in (0.004, 0.0005):
         lam = math.sqrt(ct / 2)
-        dyn = dynamic_inflow_stability(rotor, hover_equilibrium(rotor, ct),
-                                       method=StabilityMethod.CONSTANT)
+        dyn = analyse(rotor, hover_equilibrium(rotor, ct), Models(dynamic_inflow="pitt-peters"),
+                      StabilityMethod.CONSTANT)
         res = dyn.result
         coupled = [i for i, lab in enumerate(res.labels) if "differential" not in lab]
         e, a = rigid_rotor_hover(gamma, nu, sigma_a,
@@ -136,7 +135,8 @@ def test_quasi_steady_inflow_gives_the_reduced_lock_number(gamma, nu):
     r, rd = eq.response.evaluate(blade.psi)
     *_, channels = inflow_linearization(rotor, eq.controls, eq.flight, blade.psi, r, rd,
                                         quasi.shapes)
-    res = multiblade_stability(multiblade_system(rotor, blade, channels, quasi),
+    res = multiblade_stability(multiblade_system(rotor, blade,
+                                                 [inflow_blocks(rotor, blade, channels, quasi)]),
                                StabilityMethod.CONSTANT)
     lam = math.sqrt(ct / 2)
     sigma_a = blades * CHORD / math.pi * LIFT_SLOPE

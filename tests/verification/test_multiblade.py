@@ -28,22 +28,26 @@ import pytest
 from rotorelastic.config.vehicle import build_vehicle
 from rotorelastic.errors import InputError
 from rotorelastic.inflow.dynamic import InflowModel
+from rotorelastic.models import FlightCondition, Models
 from rotorelastic.rotor import aero_loads, expand, modal_force
 from rotorelastic.rotor.inflow import ShiftedInflow, inflow_linearization, steady_mass_flow
 from rotorelastic.rotor.jacobian import tangent_jacobian
+from rotorelastic.stability import analyse
 from rotorelastic.stability.analysis import StabilityMethod, stability
+from rotorelastic.stability.fixed_frame import InflowSubsystem, inflow_blocks
 from rotorelastic.stability.linearize import linearize
 from rotorelastic.stability.multiblade import (
     _differential_sign,
-    dynamic_inflow_stability,
     multiblade_samples,
     multiblade_stability,
     multiblade_system,
     multiblade_transform,
     quasi_steady_inflow,
 )
-from rotorelastic.stability.trimmed import trimmed_stability
 from rotorelastic.study.advance import stability_rotor
+from rotorelastic.trim import PropulsiveTrim, trim
+
+PITT_PETERS = Models(dynamic_inflow="pitt-peters")
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +59,8 @@ def rotor(model_rotor_case):
 def points(model_rotor_case, rotor):
     vehicle = build_vehicle(model_rotor_case)
     ct = model_rotor_case.flight.ct_sigma
-    return {mu: trimmed_stability(rotor, vehicle, ct, mu) for mu in (0.0, 0.3)}
+    return {mu: analyse(rotor, trim(rotor, FlightCondition(mu, ct), PropulsiveTrim(vehicle)))
+            for mu in (0.0, 0.3)}
 
 
 def _isolated(rotor, eq, samples):
@@ -104,8 +109,8 @@ def test_uncoupled_blades_in_forward_flight_converge_to_the_isolated_blade(rotor
 
 def test_blade_passage_symmetry(rotor, points):
     eq = points[0.3].equilibrium
-    dyn = dynamic_inflow_stability(rotor, eq)
-    mb = dyn.system
+    dyn = analyse(rotor, eq, PITT_PETERS)
+    mb = dyn.multiblade
     a = mb.system.matrices
     shift = mb.system.n_samples // mb.blades
     d = _differential_sign(mb)
@@ -162,22 +167,22 @@ def test_which_coordinates_the_inflow_reaches_in_hover(rotor, points):
     eq = points[0.0].equilibrium
     _, alone = _isolated(rotor, eq, 72)
     lag = alone.damping[alone.index("lag 1")]
-    pitt = dynamic_inflow_stability(rotor, eq, method=StabilityMethod.CONSTANT).result
+    pitt = analyse(rotor, eq, PITT_PETERS, StabilityMethod.CONSTANT).result
     assert pitt.damping[pitt.index("lag 1 differential")] == pytest.approx(lag, abs=1e-10)
     assert abs(pitt.damping[pitt.index("lag 1 regressive")] - lag) > 1e-3
-    he1 = dynamic_inflow_stability(rotor, eq, InflowModel.PETERS_HE, StabilityMethod.CONSTANT,
-                                   harmonics=1).result
+    he1 = analyse(rotor, eq, Models(dynamic_inflow="peters-he", harmonics=1),
+                  StabilityMethod.CONSTANT).result
     assert he1.damping[he1.index("lag 1 differential")] == pytest.approx(lag, abs=1e-10)
     # the second harmonic reaches z_d through tau^2 ~ z_d cos 2 psi: a periodic coupling
     # even in hover, which the constant-coefficient mean drops and Floquet keeps
-    he2 = dynamic_inflow_stability(rotor, eq, InflowModel.PETERS_HE, harmonics=2)
-    assert he2.coupling.n_states == 6
-    mean = multiblade_stability(he2.system, StabilityMethod.CONSTANT)
+    he2 = analyse(rotor, eq, Models(dynamic_inflow="peters-he", harmonics=2))
+    assert InflowSubsystem(InflowModel.PETERS_HE, 2).description(rotor, eq).n_states == 6
+    mean = multiblade_stability(he2.multiblade, StabilityMethod.CONSTANT)
     assert mean.damping[mean.index("lag 1 differential")] == pytest.approx(lag, abs=1e-10)
     res = he2.result
     assert abs(res.damping[res.index("lag 1 differential")] - lag) > 1e-5
     # Floquet of a constant-coefficient system is its eigenvalues
-    floquet = dynamic_inflow_stability(rotor, eq).result
+    floquet = analyse(rotor, eq, PITT_PETERS).result
     np.testing.assert_allclose(np.sort(floquet.damping), np.sort(pitt.damping), atol=1e-9)
 
 
@@ -189,7 +194,7 @@ def test_bad_input(rotor, points):
     with pytest.raises(InputError, match=r"flight\.inflow"):
         steady_mass_flow(dataclasses.replace(eq.flight, inflow=None))
     with pytest.raises(InputError, match="harmonics"):
-        dynamic_inflow_stability(rotor, eq, InflowModel.PETERS_HE, harmonics=99)
+        analyse(rotor, eq, Models(dynamic_inflow="peters-he", harmonics=99))
 
 
 def test_vanishing_apparent_mass_returns_the_quasi_steady_inflow(rotor, points):
@@ -197,18 +202,18 @@ def test_vanishing_apparent_mass_returns_the_quasi_steady_inflow(rotor, points):
     those of the system with the inflow eliminated algebraically (quasi-steady inflow),
     to 1e-8 at a mass scale of 1e-8 (hover, constant coefficients)."""
     eq = points[0.0].equilibrium
-    dyn = dynamic_inflow_stability(rotor, eq, method=StabilityMethod.CONSTANT)
-    coupling = dyn.coupling
+    dyn = analyse(rotor, eq, PITT_PETERS, StabilityMethod.CONSTANT)
+    coupling = InflowSubsystem(InflowModel.PITT_PETERS).description(rotor, eq)
     psi = dyn.blade.psi
     r, rd = eq.response.evaluate(psi)
     *_, channels = inflow_linearization(rotor, eq.controls, eq.flight, psi, r, rd,
                                         coupling.shapes)
-    reduced = np.linalg.eigvals(quasi_steady_inflow(dyn.system).system.mean())
+    reduced = np.linalg.eigvals(quasi_steady_inflow(dyn.multiblade).system.mean())
     errors = []
     for scale in (1e-4, 1e-6, 1e-8):
         fast = dataclasses.replace(coupling, dynamics=dataclasses.replace(
             coupling.dynamics, mass=scale * coupling.dynamics.mass))
-        mb = multiblade_system(rotor, dyn.blade, channels, fast)
+        mb = multiblade_system(rotor, dyn.blade, [inflow_blocks(rotor, dyn.blade, channels, fast)])
         roots = np.linalg.eigvals(mb.system.mean())
         near = [roots[np.argmin(np.abs(roots - z))] for z in reduced]
         errors.append(max(abs(a - b) for a, b in zip(near, reduced, strict=True)))
@@ -216,25 +221,27 @@ def test_vanishing_apparent_mass_returns_the_quasi_steady_inflow(rotor, points):
     assert errors[0] / errors[1] == pytest.approx(100.0, rel=0.2)
     # the quasi-steady inflow alone already takes most of the regressive lag's loss
     _, alone = _isolated(rotor, eq, 72)
-    qs = multiblade_stability(quasi_steady_inflow(dyn.system), StabilityMethod.CONSTANT)
+    qs = multiblade_stability(quasi_steady_inflow(dyn.multiblade), StabilityMethod.CONSTANT)
     assert qs.damping[qs.index("lag 1 regressive")] < 0.95 * alone.lag_damping
 
 
 @pytest.fixture(scope="module")
 def unsteady_hover(rotor, points):
-    from rotorelastic.stability.unsteady import analyse_unsteady, unsteady_option
+    from rotorelastic.response.unsteady import unsteady_option
 
     aero = unsteady_option(rotor)
-    _, alone, ueq = analyse_unsteady(rotor, aero, points[0.0].equilibrium)
+    p = analyse(rotor, points[0.0].equilibrium, Models(aero="unsteady"))
+    alone, ueq = p.result, p.equilibrium
     return aero, alone, ueq
 
 
 def test_unsteady_blades_uncoupled_and_differential(rotor, unsteady_hover):
     """With the Leishman–Beddoes states: uncoupled forms are the isolated blade's, and the
     Pitt–Peters inflow leaves the differential lag mode alone in hover (1e-10)."""
-    aero, alone, ueq = unsteady_hover
-    dyn = dynamic_inflow_stability(rotor, ueq, method=StabilityMethod.CONSTANT, aero=aero)
-    assert dyn.system.aero_states == dyn.blade.size - 2 * dyn.blade.n_modes > 0
+    _, alone, ueq = unsteady_hover
+    dyn = analyse(rotor, ueq, Models(aero="unsteady", dynamic_inflow="pitt-peters"),
+                  StabilityMethod.CONSTANT)
+    assert dyn.multiblade.aero_states == dyn.blade.size - 2 * dyn.blade.n_modes > 0
     uncoupled = multiblade_stability(multiblade_system(rotor, dyn.blade),
                                      StabilityMethod.CONSTANT)
     lag = alone.lag_damping

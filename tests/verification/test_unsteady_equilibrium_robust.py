@@ -8,7 +8,7 @@ first correction: the analytic airfoil's lift, linear up to |alpha| = 90 deg, ch
 sign there (c_l jumps by a pi ~ 18), so the quasi-steady residual jumps where a
 quadrature point crosses 90 deg (psi = 238 deg, r = 0.28, reversed flow, U = 0.027),
 that inner equation had no root and Newton alternated across the jump (residual 7.98e-6
-for 27 iterations against 1.4e-10 asked). ``stability.unsteady`` now takes one chord
+for 27 iterations against 1.4e-10 asked). ``response.unsteady`` now takes one chord
 Newton step per correction; its fixed point is the same, and lies 1.4 deg from the jump.
 
 What is checked is what the answer must satisfy, not how it was found:

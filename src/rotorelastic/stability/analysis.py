@@ -132,6 +132,29 @@ class StabilityResult:
     def lag_frequency(self) -> float:
         return float(self.frequency[lag_mode_index(self.labels, self.damping)])
 
+    def to_xarray(self):
+        """The modes as an ``xarray.Dataset`` over ``mode``: damping, frequency (per rev),
+        label, kind and participation by kind, with CF units and long names."""
+        import xarray as xr
+
+        kinds = [k.value if k is not None else "" for k in self.kinds]
+        return xr.Dataset(
+            {
+                "damping": ("mode", self.damping, {
+                    "units": "1/rev", "long_name": "modal damping, -Re(eta) (> 0 stable)"}),
+                "frequency": ("mode", self.frequency, {
+                    "units": "1/rev", "long_name": "modal frequency, Im(eta)"}),
+                "label": ("mode", list(self.labels), {"units": "1", "long_name": "mode label"}),
+                "kind": ("mode", kinds, {
+                    "units": "1", "long_name": "kind of the largest participation"}),
+                "participation": (("mode", "motion"), np.asarray(self.participation), {
+                    "units": "1", "long_name": "participation of each motion"}),
+            },
+            coords={"motion": ("motion", [k.value for k in KINDS],
+                               {"long_name": "kind of blade motion"})},
+            attrs={"method": self.method.value, "Conventions": "CF-1.10"},
+        )
+
 
 def mode_index(labels: Sequence[str], damping: Sequence[float] | FloatArray, label: str) -> int:
     """Position of the mode named ``label`` (the least damped if several)."""

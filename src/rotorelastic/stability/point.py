@@ -97,19 +97,10 @@ class TrimmedStability:
         return self.result.lag_frequency
 
     def to_xarray(self) -> xr.Dataset:
-        """The modes as a Dataset over ``mode`` (CF units and long names)."""
-        res = self.result
-        ds = xr.Dataset(
-            {
-                "damping": ("mode", res.damping, {"units": "1/rev", "long_name":
-                                                  "modal damping, -Re(eta) (> 0 stable)"}),
-                "frequency": ("mode", res.frequency, {"units": "1/rev",
-                                                      "long_name": "modal frequency, Im(eta)"}),
-                "label": ("mode", list(res.labels), {"units": "1", "long_name": "mode label"}),
-            },
-            attrs={"method": res.method.value, "models": self.models.describe(),
-                   "Conventions": "CF-1.10"},
-        )
+        """The modes as a Dataset over ``mode`` (``StabilityResult.to_xarray``), with the
+        models and the trimmed condition as attributes."""
+        ds = self.result.to_xarray()
+        ds.attrs["models"] = self.models.describe()
         if self.trim is not None:
             ds.attrs.update({"advance_ratio": self.trim.advance_ratio,
                              "ct_sigma": self.trim.ct_sigma, "trim": self.trim.kind.value})
