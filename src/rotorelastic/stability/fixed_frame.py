@@ -83,6 +83,11 @@ class FixedFrameCoupling:
         L.
     feedback : ndarray (ns, nx, nx)
         E.
+    blade_tangents : (ndarray (ns, n, n), ndarray (ns, n, n)) or None
+        The blade's dg/dr, dg/dr' at the same azimuths where the subsystem's linearization
+        formed them in the same evaluation (the inflow's, with quasi-steady loads: the
+        tangents of ``rotor.jacobian.tangent_jacobian``); the analysis then builds the
+        single-blade system from them instead of linearizing again.
     """
 
     states: tuple[str, ...]
@@ -91,10 +96,26 @@ class FixedFrameCoupling:
     blade_forcing: FloatArray
     blade_loads: FloatArray
     feedback: FloatArray
+    blade_tangents: tuple[FloatArray, FloatArray] | None = None
 
     @property
     def size(self) -> int:
         return len(self.states)
+
+
+@dataclass(frozen=True, eq=False)
+class BladeLayout:
+    """What a subsystem couples to: the single-blade system's azimuths (one blade's, over
+    a revolution) and its layout (first-order states ``size``: the ``n_modes`` modal
+    coordinates, their rates, then any aerodynamic states)."""
+
+    psi: FloatArray
+    size: int
+    n_modes: int
+
+    @property
+    def n_samples(self) -> int:
+        return len(self.psi)
 
 
 @runtime_checkable
@@ -102,13 +123,14 @@ class FixedFrameSubsystem(Protocol):
     """A fixed-frame subsystem: builds its coupling to the blades about an equilibrium.
 
     ``couple`` gets the rotor, the equilibrium (an ``UnsteadyEquilibrium`` where the
-    blades carry Leishman–Beddoes states), the single-blade perturbation system it couples
-    to (its azimuths, size and aerodynamic-state scale), and the ``UnsteadyAero`` option or
-    None.
+    blades carry Leishman–Beddoes states), the layout of the single-blade system it couples
+    to (a :class:`BladeLayout` or the ``PeriodicLinearSystem`` itself), the
+    ``UnsteadyAero`` option or None, and the scale of the aerodynamic states in the blade
+    system.
     """
 
     def couple(self, rotor: RotorModel, equilibrium: Equilibrium | UnsteadyEquilibrium,
-               blade: PeriodicLinearSystem, aero: UnsteadyAero | None,
+               blade: BladeLayout | PeriodicLinearSystem, aero: UnsteadyAero | None,
                state_scale: float) -> FixedFrameCoupling: ...
 
 
@@ -179,8 +201,10 @@ def unsteady_channels(
     )
 
 
-def inflow_blocks(rotor: RotorModel, blade: PeriodicLinearSystem, channels: InflowChannels,
-                  coupling: InflowCoupling, state_scale: float = 1.0) -> FixedFrameCoupling:
+def inflow_blocks(rotor: RotorModel, blade: BladeLayout | PeriodicLinearSystem,
+                  channels: InflowChannels, coupling: InflowCoupling,
+                  state_scale: float = 1.0,
+                  tangents: tuple[FloatArray, FloatArray] | None = None) -> FixedFrameCoupling:
     """The :class:`FixedFrameCoupling` of an inflow model from the blade's inflow channels
     at ``blade.psi`` (``rotor.inflow``) and the model's description.
 
@@ -207,7 +231,7 @@ def inflow_blocks(rotor: RotorModel, blade: PeriodicLinearSystem, channels: Infl
         loads[:, :, 2 * n:] = l_w @ channels.loads_states / state_scale
     return FixedFrameCoupling(tuple(dyn.states), INFLOW_LABEL,
                               np.array(dyn.state_matrix, dtype=float), forcing, loads,
-                              l_w @ channels.loads_inflow @ s_w)
+                              l_w @ channels.loads_inflow @ s_w, tangents)
 
 
 @dataclass(frozen=True)
@@ -228,9 +252,10 @@ class InflowSubsystem:
                                self.harmonics, self.max_radial)
 
     def couple(self, rotor: RotorModel, equilibrium: Equilibrium | UnsteadyEquilibrium,
-               blade: PeriodicLinearSystem, aero: UnsteadyAero | None,
+               blade: BladeLayout | PeriodicLinearSystem, aero: UnsteadyAero | None,
                state_scale: float) -> FixedFrameCoupling:
         coupling = self.description(rotor, equilibrium)
+        tangents = None
         if aero is not None:
             if not isinstance(equilibrium, UnsteadyEquilibrium):
                 raise InputError("equilibrium", type(equilibrium).__name__,
@@ -239,10 +264,11 @@ class InflowSubsystem:
                                          coupling.shapes)
         else:
             r, rd = equilibrium.response.evaluate(blade.psi)
-            _, _, channels = inflow_linearization(rotor, equilibrium.controls,
+            k, c, channels = inflow_linearization(rotor, equilibrium.controls,
                                                   equilibrium.flight, blade.psi, r, rd,
                                                   coupling.shapes)
-        return inflow_blocks(rotor, blade, channels, coupling, state_scale)
+            tangents = (k, c)
+        return inflow_blocks(rotor, blade, channels, coupling, state_scale, tangents)
 
 
 def subsystems(models: Models) -> tuple[Any, ...]:
@@ -260,6 +286,7 @@ def subsystems(models: Models) -> tuple[Any, ...]:
 
 __all__ = [
     "INFLOW_LABEL",
+    "BladeLayout",
     "FixedFrameCoupling",
     "FixedFrameSubsystem",
     "InflowSubsystem",

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import xarray as xr
 
 from rotorelastic.errors import InputError
@@ -38,8 +39,13 @@ from rotorelastic.response.unsteady import (
 )
 from rotorelastic.rotor import RotorModel
 from rotorelastic.stability.analysis import StabilityMethod, StabilityResult, stability
-from rotorelastic.stability.fixed_frame import subsystems
-from rotorelastic.stability.linearize import PeriodicLinearSystem, linearize
+from rotorelastic.stability.fixed_frame import BladeLayout, subsystems
+from rotorelastic.stability.linearize import (
+    PeriodicLinearSystem,
+    first_order,
+    linearize,
+    system_from_matrices,
+)
 from rotorelastic.stability.multiblade import (
     MultibladeSystem,
     multiblade_samples,
@@ -174,23 +180,42 @@ def analyse(
         equilibrium = unsteady_equilibrium(rotor, aero, equilibrium.controls,
                                            equilibrium.flight, quasi_steady=equilibrium)
     coupled = subsystems(models)
-    ns = multiblade_samples(samples, rotor.blades) if coupled else samples
-    if isinstance(equilibrium, UnsteadyEquilibrium):
-        assert aero is not None
-        blade = linearize_unsteady(rotor, aero, equilibrium, samples=ns)
-    else:
-        blade = linearize(rotor, equilibrium.controls, equilibrium.flight,
-                          equilibrium.response, samples=ns)
     if not coupled:
+        blade = _blade_system(rotor, equilibrium, aero, samples)
         if reference is not None and reference.vectors.shape[0] != blade.size:
             reference = None
         result = stability(blade, method, reference=reference)
         return TrimmedStability(trimmed, models, equilibrium, blade, result, None, blade)
-    scale = STATE_SCALE if aero is not None else 1.0
-    couplings = [sub.couple(rotor, equilibrium, blade, aero, scale) for sub in coupled]
+    ns = multiblade_samples(samples, rotor.blades)
+    layout: BladeLayout | PeriodicLinearSystem
+    if isinstance(equilibrium, UnsteadyEquilibrium):
+        blade = layout = _blade_system(rotor, equilibrium, aero, ns)
+        scale = STATE_SCALE
+    else:
+        n = rotor.n_modes
+        layout, scale = BladeLayout(np.arange(ns) * 2 * np.pi / ns, 2 * n, n), 1.0
+    couplings = [sub.couple(rotor, equilibrium, layout, aero, scale) for sub in coupled]
+    if not isinstance(equilibrium, UnsteadyEquilibrium):
+        # the tangents a subsystem formed in its own evaluation, else a linearization
+        formed = next((c.blade_tangents for c in couplings if c.blade_tangents is not None),
+                      None)
+        blade = (_blade_system(rotor, equilibrium, aero, ns) if formed is None else
+                 system_from_matrices(rotor, layout.psi,
+                                      first_order(rotor.modal_mass, *formed)))
     mb = multiblade_system(rotor, blade, couplings)
     return TrimmedStability(trimmed, models, equilibrium, mb.system,
                             multiblade_stability(mb, method), mb, blade)
+
+
+def _blade_system(rotor: RotorModel, equilibrium: Equilibrium | UnsteadyEquilibrium,
+                  aero, samples: int) -> PeriodicLinearSystem:
+    """The single-blade perturbation system about the equilibrium at ``samples``
+    azimuths (with the aerodynamic states about an ``UnsteadyEquilibrium``)."""
+    if isinstance(equilibrium, UnsteadyEquilibrium):
+        assert aero is not None
+        return linearize_unsteady(rotor, aero, equilibrium, samples=samples)
+    return linearize(rotor, equilibrium.controls, equilibrium.flight, equilibrium.response,
+                     samples=samples)
 
 
 __all__ = ["DEFAULT_SAMPLES", "TrimmedStability", "analyse"]
