@@ -31,7 +31,8 @@ from rotorelastic.study.advance import stability_rotor
 from rotorelastic.trim import PropulsiveTrim, trim
 
 
-def _trimmed(rotor, case, mu, models=Models()):
+def _trimmed(rotor, case, mu, models=None):
+    models = Models() if models is None else models
     solution = trim(rotor, FlightCondition(mu, 0.08), PropulsiveTrim(build_vehicle(case)))
     return analyse(rotor, solution, models)
 
