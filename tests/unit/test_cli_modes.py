@@ -26,8 +26,10 @@ def test_modes_json(capsys):
 
 
 def test_modes_at_other_speed_and_table(capsys):
-    assert main(["modes", CASE, "--rpm", "0", "--modes", "4"]) == 2  # rpm must be > 0
+    assert main(["modes", CASE, "--rpm", "-1", "--modes", "4"]) == 2  # a negative speed
     assert "--rpm" in capsys.readouterr().err
+    assert main(["modes", CASE, "--rpm", "0", "--modes", "4"]) == 0  # at rest
+    assert "at rest (0 rpm)" in capsys.readouterr().out
     assert main(["modes", CASE, "--rpm", "400", "--modes", "4"]) == 0
     assert "400.0 rpm" in capsys.readouterr().out
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
@@ -61,10 +62,12 @@ def _structural_ratio(modes: Modes, i: int) -> float | None:
 
 
 def modes_document(modes: Modes) -> dict[str, Any]:
-    """JSON document of a modal analysis (docs/cli.md)."""
+    """JSON document of a modal analysis (docs/cli.md); at rest the per-rev values are
+    null (a frequency per rev needs a rotor speed)."""
     from rotorelastic.config import to_unit
     from rotorelastic.modes.vibration import KINDS as _KINDS
     rotor_speed = float(modes.rotor_speed)
+    turning = rotor_speed > 0.0
     tip = modes.steady.tip()
     return {
         "rotor_speed_rpm": to_unit(rotor_speed, "rad/s", "rpm"),
@@ -75,10 +78,11 @@ def modes_document(modes: Modes) -> dict[str, Any]:
             {
                 "index": i + 1,
                 "label": kind.value,
-                "frequency_per_rev": float(modes.frequency_per_rev[i]),
+                "frequency_per_rev": float(modes.frequency_per_rev[i]) if turning else None,
                 "frequency_hz": float(modes.frequency_hz[i]),
                 "decay_rate_per_rev": (
-                    None if modes.decay_rate is None else float(modes.decay_rate[i])
+                    None if modes.decay_rate is None or not turning
+                    else float(modes.decay_rate[i])
                 ),
                 "structural_damping_ratio": _structural_ratio(modes, i),
                 "participation": {
@@ -107,7 +111,8 @@ def modes(
     """Rotating natural frequencies, labels and participation of the blade."""
     from rotorelastic.config import build_blade, from_unit, load_case
     from rotorelastic.modes import rotating_modes
-    _positive("--rpm", rpm)
+    if rpm is not None and not (math.isfinite(rpm) and 0.0 <= rpm <= 1e5):
+        raise InputError("--rpm", rpm, "a rotor speed within [0, 100000] rpm (0: at rest)")
     _positive("--modes", n_modes)
     _positive("--elements", elements)
     cfg = load_case(case)
@@ -121,9 +126,9 @@ def modes(
     if json_out:
         typer.echo(json.dumps(doc, indent=2))
         return
-    table = Table(
-        title=f"Rotating modes at {doc['rotor_speed_rpm']:.1f} rpm ({_options(result)})"
-    )
+    where = (f"at {doc['rotor_speed_rpm']:.1f} rpm" if doc["rotor_speed_rpm"] > 0
+             else "at rest (0 rpm)")
+    table = Table(title=f"Rotating modes {where} ({_options(result)})")
     damped = any(m["structural_damping_ratio"] is not None for m in doc["modes"])
     columns = ["#", "label", "per rev", "Hz", "flap", "lag", "torsion", "axial"]
     columns += ["zeta (modal)"] if damped else []
@@ -133,11 +138,13 @@ def modes(
     for m in doc["modes"]:
         p = m["participation"]
         extra = [f"{m['structural_damping_ratio']:.4f}"] if damped else []
-        extra += [f"{m['decay_rate_per_rev']:.3e}"] if result.coriolis else []
+        extra += ([f"{m['decay_rate_per_rev']:.3e}" if m["decay_rate_per_rev"] is not None
+                   else "-"] if result.coriolis else [])
+        per_rev = m["frequency_per_rev"]
         table.add_row(
             str(m["index"]),
             m["label"],
-            f"{m['frequency_per_rev']:.4f}",
+            f"{per_rev:.4f}" if per_rev is not None else "-",
             f"{m['frequency_hz']:.3f}",
             *(f"{p.get(k, 0.0):.3f}" for k in ("flap", "lag", "torsion", "axial")),
             *extra,

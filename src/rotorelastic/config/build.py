@@ -506,7 +506,8 @@ def blade_aero(case: Case) -> BladeAero:
     chord_at = elastic_axis_at = None
     if isinstance(spec.stations, tuple):
         r = np.array([st.radius for st in spec.stations])
-        c = np.array([st.chord if st.chord is not None else rotor.chord for st in spec.stations])
+        c = np.array([st.chord if st.chord is not None else rotor.aerodynamic_chord
+                      for st in spec.stations])
         if np.any(c <= 0) or np.any(c >= rotor.radius):
             bad = int(np.argmax((c <= 0) | (c >= rotor.radius)))
             raise InputError(
@@ -525,7 +526,7 @@ def blade_aero(case: Case) -> BladeAero:
 
             return at
 
-        if np.any(c != rotor.chord):
+        if np.any(c != rotor.aerodynamic_chord):
             chord_at = table(c)
         if np.any(offset != 0.0):
             fraction = 0.25 + offset / c
@@ -581,7 +582,7 @@ def build_rotor_model(
     return build_rotor(
         blade,
         blades=rotor.blades,
-        chord=rotor.chord,
+        chord=rotor.aerodynamic_chord,
         lock_number=rotor.lock_number,
         aero=aero,
         tip_mach=rotor.rotor_speed * rotor.radius / speed_of_sound,

@@ -268,12 +268,16 @@ def _solidity(data: dict) -> float | None:
 
 class RotorSpec(Strict):
     """Main rotor (the seed's Table 1). Bounds are physical: a rotor of 1 to 20 blades, a
-    radius up to 100 m, a tip speed below 700 m/s, a chord and a hub length below the
-    radius."""
+    tip speed below 700 m/s, a chord and a hub length below the radius; the radius is
+    bounded at 1 km only as a guard against a slipped unit (the longest blades built or
+    designed are about 150 m)."""
 
     blades: int = Field(gt=0, le=20)
-    radius: Length = Field(gt=0.0, le=100.0)
-    chord: Length = Field(gt=0.0)
+    radius: Length = Field(gt=0.0, le=1000.0, description="Tip radius R (at most 1 km: "
+                           "a guard against a slipped unit, not a design limit)")
+    chord: Length | None = Field(
+        None, gt=0.0, description="Reference (aerodynamic) chord; needed by the trim and "
+        "the stability (aerodynamics, solidity), not by modes and fan plots")
     rotor_speed: AngularVelocity = Field(gt=0.0)
     lock_number: float | None = Field(
         None, gt=0, le=50.0, description="rho a c R^4 / I_b; derived from the air of the "
@@ -297,9 +301,9 @@ class RotorSpec(Strict):
 
     @field_validator("chord", "hub_length")
     @classmethod
-    def _below_radius(cls, value: float, info: ValidationInfo) -> float:
+    def _below_radius(cls, value: float | None, info: ValidationInfo) -> float | None:
         radius = info.data.get("radius")
-        if radius is not None and value >= radius:
+        if value is not None and radius is not None and value >= radius:
             raise PydanticCustomError(
                 "below_radius", "must be smaller than the radius ({radius} m)",
                 {"radius": f"{radius:.6g}"},
@@ -321,7 +325,16 @@ class RotorSpec(Strict):
     @property
     def derived_solidity(self) -> float:
         """N c / (pi R): the solidity every analysis uses."""
-        return self.blades * self.chord / (math.pi * self.radius)
+        return self.blades * self.aerodynamic_chord / (math.pi * self.radius)
+
+    @property
+    def aerodynamic_chord(self) -> float:
+        """The chord, refused where missing (the analyses with aerodynamics need it)."""
+        if self.chord is None:
+            raise InputError("rotor.chord", "(missing)",
+                             "the trim and the stability need the rotor's chord (its "
+                             "aerodynamics and solidity); modes and fan plots do not")
+        return self.chord
 
     @field_validator("rotor_speed")
     @classmethod

@@ -72,7 +72,7 @@ def _table1() -> str:
     rows = [
         ["Number of blades", f"{r.blades}"],
         ["Rotor radius R, in.", f"{r.radius / inch:.1f}"],
-        ["Chord c, in.", f"{r.chord / inch:.2f}"],
+        ["Chord c, in.", f"{r.aerodynamic_chord / inch:.2f}"],
         ["Rotor speed, rpm", f"{to_unit(r.rotor_speed, 'rad/s', 'rpm'):.0f}"],
         ["Lock number", f"{r.lock_number}"],
         ["Solidity N c / (pi R)", f"{r.derived_solidity:.4f}"],

@@ -1,0 +1,4 @@
+# args: stability --mu 0.1
+# field: rotor.chord
+preset: model_rotor
+rotor: {chord: null}
