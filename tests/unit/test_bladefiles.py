@@ -300,7 +300,8 @@ def test_elastodyn_older_columns_are_used(tmp_path):
     ("edit", "where", "value"),
     [
         ({4: "1  NBlInpSt - stations"}, "4: NBlInpSt", 1),
-        ({13: "1.0  AdjFlStt - typo"}, "13: AdjFlStt", "AdjFlStt"),
+        # a line missing: the lines after it shift, as OpenFAST would read them
+        ({13: ""}, "15: AdjEdSt", "----------------------"),
         ({10: "1.1  FlStTunr(1) - tuner"}, "10: FlStTunr(1)", 1.1),
         ({20: "0.2  0.25  3.0  200.0  1.0E+09  2.0E+09"}, "20: BlFract", 0.2),
         ({21: "1.0  0.25  0.0  100.0  -1.0E+08  4.0E+08"}, "21: FlpStff", -1.0e8),

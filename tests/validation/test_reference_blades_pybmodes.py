@@ -51,6 +51,8 @@ DECKS = "_examples/sample_inputs/reference_turbines"
 BLADES = ["01_nrel5mw_land", "03_iea34_land", "04_iea10_monopile", "05_iea15_monopile",
           "06_iea22_monopile", "11_upscale25_centraltower"]
 N_PEER_ELEMENTS = 120
+ELASTODYN_IEA15 = (Path(__file__).parents[1] / "data" / "bladefiles"
+                   / "IEA-15-240-RWT_ElastoDyn_blade.dat")
 
 
 def deck(name: str) -> Path:
@@ -63,6 +65,12 @@ def refined_deck(folder: Path, name: str, rpm: float | None) -> Path:
     src = deck(name)
     for table in src.parent.glob("*.dat"):
         shutil.copy(table, folder / table.name)
+    return refined(src, folder / src.name, rpm)
+
+
+def refined(src: Path, path: Path, rpm: float | None) -> Path:
+    """The deck ``src`` written to ``path`` with pyBmodes' refined mesh and, optionally,
+    another rotor speed."""
     lines = src.read_text().splitlines()
     for i, line in enumerate(lines):
         if "rot_rpm" in line and rpm is not None:
@@ -70,7 +78,6 @@ def refined_deck(folder: Path, name: str, rpm: float | None) -> Path:
         if "nselt" in line:
             lines[i] = f"{N_PEER_ELEMENTS}   nselt:     number of beam elements (-)"
             lines[i + 2] = " ".join(f"{x:.6f}" for x in np.linspace(0, 1, N_PEER_ELEMENTS + 1))
-    path = folder / src.name
     path.write_text("\n".join(lines) + "\n")
     return path
 
@@ -143,3 +150,27 @@ def test_a_150_m_blade_file_is_a_case_for_modes_at_rest_and_rotating(tmp_path, c
             assert flap["label"] == "flap"
             assert flap["frequency_hz"] == pytest.approx(peer[0], rel=5e-3), (name, speed)
             assert (flap["frequency_per_rev"] is None) == (speed == 0.0)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("rpm", [7.55, 0.0], ids=["rotating", "at-rest"])
+def test_the_iea_15_mw_elastodyn_blade_file(tmp_path, rpm):
+    """The IEA 15-MW reference turbine's own OpenFAST ElastoDyn blade file
+    (tests/data/bladefiles/README.md: keys spelled ``BldFlDmp1``, which OpenFAST reads by
+    position; TipRad 120 m, HubRad 3 m, 7.55 rpm from its ElastoDyn primary file), read by
+    ``read_elastodyn_blade``: its first six frequencies within 0.5 % of pyBmodes on the
+    same table (written as a BModes deck by ``write_bmodes``, with the reader's
+    torsion, axial and rotary-inertia stand-ins that ElastoDyn does without)."""
+    import dataclasses
+
+    from rotorelastic.config.bladefiles import read_elastodyn_blade, write_bmodes
+
+    table = read_elastodyn_blade(ELASTODYN_IEA15, radius=120.0, hub_radius=3.0)
+    assert len(table.stations) == 50
+    assert table.damping == {"flap": 0.03, "flap_2": 0.03, "lag": 0.03}
+    written = tmp_path / "written.bmi"
+    write_bmodes(dataclasses.replace(table, rotor_speed=rpm * math.pi / 30), written)
+    path = refined(written, written, rpm)
+    peer = peer_frequencies(path)
+    ours = our_frequencies(path, rpm * math.pi / 30)
+    np.testing.assert_allclose(ours, peer, rtol=5e-3)

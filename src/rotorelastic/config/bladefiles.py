@@ -691,18 +691,6 @@ def _bmodes_tip(table: BladeTable, where: str) -> tuple[float, float, float, flo
 
 
 # -- ElastoDyn ----------------------------------------------------------------------------
-_ED_KEYS = {
-    "NBlInpSt",
-    "CalcBMode",
-    "BldFlDmp(1)",
-    "BldFlDmp(2)",
-    "BldEdDmp(1)",
-    "FlStTunr(1)",
-    "FlStTunr(2)",
-    "AdjBlMs",
-    "AdjFlSt",
-    "AdjEdSt",
-} | {f"{mode}({k})" for mode in ("BldFl1Sh", "BldFl2Sh", "BldEdgSh") for k in range(2, 7)}
 _ED_REQUIRED_COLUMNS = ("BlFract", "StrcTwst", "BMassDen", "FlpStff", "EdgStff")
 _ED_COLUMNS = {
     *_ED_REQUIRED_COLUMNS,
@@ -721,6 +709,44 @@ _ED_COLUMNS = {
 }
 
 
+_ED_LAYOUT = ("NBlInpSt", "BldFlDmp(1)", "BldFlDmp(2)", "BldEdDmp(1)", None,
+              "FlStTunr(1)", "FlStTunr(2)", "AdjBlMs", "AdjFlSt", "AdjEdSt", None)
+"""The lines of an ElastoDyn blade file after its three header lines, in OpenFAST's order
+(None: a comment line), up to the table header."""
+
+
+def _elastodyn_scalars(text: _Text) -> tuple[dict[str, int], int]:
+    """The line of each scalar input of an ElastoDyn blade file, by position, and the line
+    of the table header (see ``read_elastodyn_blade``)."""
+    content = [n for n in range(1, len(text.lines) + 1) if text.lines[n - 1].split()]
+    k = 3  # the format line, the title and the BLADE PARAMETERS comment
+    lines: dict[str, int] = {}
+    for name in _ED_LAYOUT:
+        if k >= len(content):
+            raise InputError(text.at(len(text.lines), name or "comment line"), "end of file",
+                             "the ElastoDyn blade-file layout (NBlInpSt, BldFlDmp(1), "
+                             "BldFlDmp(2), BldEdDmp(1), FlStTunr(1), FlStTunr(2), AdjBlMs, "
+                             "AdjFlSt, AdjEdSt, then the table)")
+        line = content[k]
+        if name == "BldFlDmp(1)" and text.tokens(line)[0].lower() in _TRUE | _FALSE:
+            k += 1  # FAST 7's CalcBMode
+            line = content[k]
+        if name is not None:
+            token = text.tokens(line)[0]
+            if not _is_number(token):
+                raise InputError(text.at(line, name), token,
+                                 f"a number: OpenFAST reads this line as {name} (the "
+                                 "layout's lines in order, blank lines aside)")
+            lines[name] = line
+        k += 1
+    header = content[k] if k < len(content) else len(text.lines)
+    if text.tokens(header)[:1] != ["BlFract"]:
+        raise InputError(text.at(header, "BlFract"), " ".join(text.tokens(header)[:3]),
+                         "the DISTRIBUTED BLADE PROPERTIES table header (BlFract ...) after "
+                         "the comment line that follows AdjEdSt, as OpenFAST reads the file")
+    return lines, header
+
+
 def read_elastodyn_blade(
     path: str | Path,
     *,
@@ -735,8 +761,11 @@ def read_elastodyn_blade(
     Parameters
     ----------
     path : str or Path
-        The blade file. Scalar inputs are found by name (the token after the value), so
-        comment and blank lines may move; the table is read by its header names, six
+        The blade file. Its scalar inputs are read by position, as OpenFAST reads them
+        (the first token of each line in the order of the format; the name after it is a
+        comment, so ``BldFlDmp1`` of the IEA reference files reads as ``BldFlDmp(1)``);
+        blank lines are skipped, and FAST 7's ``CalcBMode`` line after ``NBlInpSt`` is
+        recognised by its logical value. The table is read by its header names, six
         columns (BlFract PitchAxis StrcTwst BMassDen FlpStff EdgStff) or the older
         seventeen (adding GJStff EAStff Alpha FlpIner EdgIner PrecrvRef PreswpRef FlpcgOf
         EdgcgOf FlpEAOf EdgEAOf).
@@ -777,33 +806,27 @@ def read_elastodyn_blade(
     FlpcgOf ... EdgEAOf were never used by FAST and are ignored here too.
     """
     text = _read_text(path)
-    header = next(
-        (n for n in range(1, len(text.lines) + 1) if text.tokens(n)[:1] == ["BlFract"]), None
-    )
-    if header is None:
-        raise InputError(
-            text.at(len(text.lines), "BlFract"), "no table", "a DISTRIBUTED BLADE PROPERTIES table"
-        )
-    keys = _key_lines(text, 1, header) | _key_lines(text, header + 2, len(text.lines) + 1)
-    _check_keys(text, keys, _ED_KEYS)
-    n, n_line = _key_float(text, keys, "NBlInpSt")
-    n = _int(text, n_line, "NBlInpSt", keys["NBlInpSt"][1][0])
+    scalars, header = _elastodyn_scalars(text)
+    n_line = scalars["NBlInpSt"]
+    n = _int(text, n_line, "NBlInpSt", text.tokens(n_line)[0])
     if n < 2:
         raise InputError(text.at(n_line, "NBlInpSt"), n, "at least two stations")
+
+    def value(name: str) -> tuple[float, int]:
+        line = scalars[name]
+        return _float(text, line, name, text.tokens(line)[0]), line
+
     for name in ("FlStTunr(1)", "FlStTunr(2)"):
-        value, line = _key_float(text, keys, name, default=1.0)
-        if value != 1.0:
-            raise InputError(text.at(line, name), value, "1 (modal tuners have no beam equivalent)")
-    adj = {
-        name: _key_float(text, keys, name, default=1.0)[0]
-        for name in ("AdjBlMs", "AdjFlSt", "AdjEdSt")
-    }
+        tuner, line = value(name)
+        if tuner != 1.0:
+            raise InputError(text.at(line, name), tuner, "1 (modal tuners have no beam equivalent)")
+    adj = {name: value(name)[0] for name in ("AdjBlMs", "AdjFlSt", "AdjEdSt")}
     damping = {}
     for key, name in (("flap", "BldFlDmp(1)"), ("flap_2", "BldFlDmp(2)"), ("lag", "BldEdDmp(1)")):
-        value, line = _key_float(text, keys, name, default=0.0)
-        if not 0.0 <= value < 100.0:
-            raise InputError(text.at(line, name), value, "a damping ratio in percent, 0 to 100")
-        damping[key] = value / 100.0
+        ratio, line = value(name)
+        if not 0.0 <= ratio < 100.0:
+            raise InputError(text.at(line, name), ratio, "a damping ratio in percent, 0 to 100")
+        damping[key] = ratio / 100.0
 
     names = text.tokens(header)
     for name in names:
