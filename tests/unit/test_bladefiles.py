@@ -147,8 +147,10 @@ def test_bmodes_tension_centre_offset_is_recovered():
     # tc_offst = +0.002 m toward the trailing edge -> y_t = -0.002
     assert s.tension_centre == pytest.approx((-0.002, 0.0), abs=1e-12)
     assert s.stiffness[EXTENSION, BEND_LAG] == pytest.approx(-9.0e6 * -0.002)
-    # EI_lag about the reference axis = EI about the tension centre + EA y_t^2
-    assert s.stiffness[BEND_LAG, BEND_LAG] == pytest.approx(4800.0 + 9.0e6 * 0.002**2)
+    # BModes' edge_stff is EI_lag about the reference axis (its stiffness matrix adds
+    # only the coupling; pyBmodes fem/element.py): about the tension centre it is
+    # edge_stff - EA y_t^2
+    assert s.stiffness[BEND_LAG, BEND_LAG] == pytest.approx(4800.0)
 
 
 def test_bmodes_inertia_twist_rotates_the_mass_moments():
@@ -198,6 +200,8 @@ def test_bmodes_round_trip(tmp_path):
         ({21: "0.1  cm_axial"}, None, "blade.bmi:21: cm_axial", 0.1),
         ({26: "1e-5  izx_tip"}, None, "blade.bmi:26: izx_tip", 1e-5),
         ({24: "1.0  izz_tip"}, None, "blade.bmi:24: ixx_tip, iyy_tip, izz_tip", (2e-4, 1e-4, 1.0)),
+        # BModes reads sc_offst_mult but does not apply it: refused, not ignored
+        ({42: "2.0  sc_offst_mult"}, None, "blade.bmi:42: sc_offst_mult", 2.0),
         (None, {2: "1  n_secs"}, "blade_sec_props.dat:2: n_secs", 1),
         (
             None,

@@ -174,3 +174,35 @@ def test_the_iea_15_mw_elastodyn_blade_file(tmp_path, rpm):
     peer = peer_frequencies(path)
     ours = our_frequencies(path, rpm * math.pi / 30)
     np.testing.assert_allclose(ours, peer, rtol=5e-3)
+
+
+def with_offsets(folder: Path, name: str, cg: float, sc: float, tc: float) -> Path:
+    """The shipped deck with uniform centre-of-mass, shear-centre and tension-centre
+    offsets (m) in its section table (the last three columns), and an axial stiffness
+    of a real blade, EA = EI_edge / (1 m)^2 (the deck's EA = 1e6 EI, a rigid-axial
+    stand-in, makes an offset tension centre a 1e6-stiff coupling)."""
+    path = refined_deck(folder, name, None)
+    table = next(folder.glob("*blade_sec_props.dat"))
+    lines = table.read_text().splitlines()
+    for i, line in enumerate(lines):
+        tokens = line.split()
+        if len(tokens) == 13 and all(t.replace(".", "").replace("e", "").replace("-", "")
+                                     .replace("+", "").isdigit() for t in tokens):
+            lines[i] = " ".join([*tokens[:9], tokens[7], f"{cg}", f"{sc}", f"{tc}"])
+    table.write_text("\n".join(lines) + "\n")
+    return path
+
+
+@pytest.mark.slow
+def test_offsets_are_read_as_bmodes_uses_them(tmp_path):
+    """Shear-centre and tension-centre offsets (-0.05 and 0.15 m on
+    every station of the IEA 3.4-MW deck): BModes measures the tension centre from the
+    shear centre, (tc_offst - sc_offst), and so does the reader; the first six
+    frequencies within 0.5 % of pyBmodes on the same deck."""
+    path = with_offsets(tmp_path, "03_iea34_land", 0.0, -0.05, 0.15)
+    table = read_bmodes(path)
+    assert table.sections[5].tension_centre[0] == pytest.approx(-0.20, abs=1e-12)
+    rpm = rated_rpm("03_iea34_land")
+    peer = peer_frequencies(path)
+    ours = our_frequencies(path, rpm * math.pi / 30)
+    np.testing.assert_allclose(ours, peer, rtol=5e-3)

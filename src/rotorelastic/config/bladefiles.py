@@ -332,18 +332,20 @@ def read_bmodes(path: str | Path) -> BladeTable:
     ten multipliers; nselt and el_loc (BModes' own mesh, not used here). Each block is
     preceded by a blank and a comment line.
 
-    Signs (see the module notes): y_cg = -cg_offst, y_tc = -tc_offst, tip y = -cm_loc.
+    Signs (see the module notes): y_cg = -cg_offst, y_tc = -(tc_offst - sc_offst), tip
+    y = -cm_loc.
 
-    Section mapping: EA = axial_stff, GJ = tor_stff, EI_flap = flp_stff and EI_lag =
-    edge_stff about the tension centre; a tension centre at y_t enters the stiffness about
-    the reference axis as ``K[extension, bending_lag] = -EA y_t`` and ``K[bending_lag,
-    bending_lag] = EI_lag + EA y_t^2`` (the shift of :func:`~rotorelastic.section.
-    properties.reference_shift`), so that ``SectionProperties.tension_centre`` returns
-    (y_t, 0). BModes itself uses tc_offst - sc_offst there and scales it by both
-    multipliers (marked "modify later" in its source); this reader uses each offset with
-    its own multiplier. The shear-centre offset does not enter a shear-rigid section (its
-    effect is a shear-torsion coupling, which vanishes with the shear strains) and is
-    dropped.
+    Section mapping, as BModes forms its stiffness (pyBmodes' ``fem/element.py``): EA =
+    axial_stff, GJ = tor_stff, and EI_flap = flp_stff, EI_lag = edge_stff about the beam's
+    reference axis; a tension centre at y_t adds the coupling ``K[extension, bending_lag]
+    = -EA y_t``, and nothing else, so that ``SectionProperties.tension_centre`` returns
+    (y_t, 0) and the lag stiffness about the tension centre is edge_stff - EA y_t^2 (a
+    section whose tension centre lies so far off that this is not positive is refused).
+    As BModes uses them, y_t = -(tc_offst - sc_offst) tc_offst_mult: the tension centre
+    is measured from the shear centre (BModes' beam axis), and
+    ``sc_offst_mult``, which BModes reads but does not apply, must be 1 (refused
+    otherwise). The shear-centre offset enters nowhere else: in a shear-rigid section its
+    effect, a shear-torsion coupling, vanishes with the shear strains.
 
     Mass: ``SectionMass(mass_den, (-cg_offst, 0))``. ``flp_iner`` and ``edge_iner`` are
     principal mass moments per length (int zeta^2 dm, int eta^2 dm) about axes turned by
@@ -418,6 +420,11 @@ def read_bmodes(path: str | Path) -> BladeTable:
     sec_name = _string(text, file_line, "sec_props_file")
     line += 2  # blank, scaling comment
     mult = {name: num(name) for name in _BMODES_MULTIPLIERS}
+    if mult["sc_offst_mult"] != 1.0:
+        raise InputError(text.at(line - 1, "sc_offst_mult"), mult["sc_offst_mult"],
+                         "1: BModes does not apply it (the tension-centre offset it uses is "
+                         "(tc_offst - sc_offst) x tc_offst_mult), so another value would "
+                         "not be read as BModes reads the file")
     line += 2  # blank, FE comment
     nselt = num("nselt", whole=True)
     if nselt < 1:
@@ -442,7 +449,9 @@ def read_bmodes(path: str | Path) -> BladeTable:
         a = math.radians(c["str_tw"] - c["tw_iner"])
         sa, ca = math.sin(a), math.cos(a)
         y_cg = -c["cg_offst"] * mult["cg_offst_mult"]
-        y_tc = -c["tc_offst"] * mult["tc_offst_mult"]
+        # BModes' tension-centre offset is measured from the shear centre (its beam axis):
+        # (tc_offst - sc_offst) x tc_offst_mult (pyBmodes, nondim.py and _pipeline.py)
+        y_tc = -(c["tc_offst"] - c["sc_offst"]) * mult["tc_offst_mult"]
         ea = c["axial_stff"] * mult["axial_stff_mult"]
         try:
             mass = SectionMass(
@@ -456,7 +465,7 @@ def read_bmodes(path: str | Path) -> BladeTable:
                 axial=ea,
                 torsion=c["tor_stff"] * mult["tor_stff_mult"],
                 flap=c["flp_stff"] * mult["flp_stff_mult"],
-                lag=c["edge_stff"] * mult["edge_stff_mult"] + ea * y_tc**2,
+                lag=c["edge_stff"] * mult["edge_stff_mult"],
                 mass=mass,
                 couplings={("extension", "bending_lag"): -ea * y_tc} if y_tc else None,
             )
@@ -604,7 +613,7 @@ def write_bmodes(table: BladeTable, bmi_path: str | Path) -> Path:
             max(i_f, 0.0),
             max(i_e, 0.0),
             ei_f,
-            lag - ea * y_tc**2,
+            lag,
             gj,
             ea,
             -mass.centre[0],
@@ -812,18 +821,18 @@ def read_elastodyn_blade(
     if n < 2:
         raise InputError(text.at(n_line, "NBlInpSt"), n, "at least two stations")
 
-    def value(name: str) -> tuple[float, int]:
+    def scalar(name: str) -> tuple[float, int]:
         line = scalars[name]
         return _float(text, line, name, text.tokens(line)[0]), line
 
     for name in ("FlStTunr(1)", "FlStTunr(2)"):
-        tuner, line = value(name)
+        tuner, line = scalar(name)
         if tuner != 1.0:
             raise InputError(text.at(line, name), tuner, "1 (modal tuners have no beam equivalent)")
-    adj = {name: value(name)[0] for name in ("AdjBlMs", "AdjFlSt", "AdjEdSt")}
+    adj = {name: scalar(name)[0] for name in ("AdjBlMs", "AdjFlSt", "AdjEdSt")}
     damping = {}
     for key, name in (("flap", "BldFlDmp(1)"), ("flap_2", "BldFlDmp(2)"), ("lag", "BldEdDmp(1)")):
-        ratio, line = value(name)
+        ratio, line = scalar(name)
         if not 0.0 <= ratio < 100.0:
             raise InputError(text.at(line, name), ratio, "a damping ratio in percent, 0 to 100")
         damping[key] = ratio / 100.0
