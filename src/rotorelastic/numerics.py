@@ -75,3 +75,12 @@ def anderson(inputs: list[NDArray], outputs: list[NDArray]) -> NDArray:
     dg = np.stack([outputs[j + 1] - outputs[j] for j in range(len(f) - 1)], axis=1)
     gamma = np.linalg.lstsq(df, f[-1], rcond=None)[0]
     return outputs[-1] - dg @ gamma
+
+
+def brentq(f, a: float, b: float, **options) -> float:
+    """``scipy.optimize.brentq`` (the root of f in [a, b], f(a) f(b) < 0), imported on
+    first use: scipy.optimize takes a seventh of a second to import, which the commands
+    that never solve for an inflow (modes, section) should not pay."""
+    from scipy.optimize import brentq as scipy_brentq
+
+    return float(scipy_brentq(f, a, b, **options))

@@ -36,7 +36,6 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.interpolate import RegularGridInterpolator
 
 from rotorelastic.errors import InputError
 
@@ -269,6 +268,10 @@ class CoefficientTable:
         # the hand-written bilinear one it replaces to 1e-15, and as fast (50 to 20 000 points).
         grid = (a,) if m.size == 1 else (a, m)
         table = v[:, 0] if m.size == 1 else v
+        # scipy.interpolate on first use: it takes half a second to import, which a
+        # modes-only command (no airfoil table) should not pay
+        from scipy.interpolate import RegularGridInterpolator
+
         object.__setattr__(self, "_interpolant", RegularGridInterpolator(
             grid, table, method="linear", bounds_error=False, fill_value=None))
 

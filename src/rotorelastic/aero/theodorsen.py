@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.special import hankel2
 
 from rotorelastic.errors import InputError
 
@@ -35,6 +34,8 @@ def theodorsen_function(k: ArrayLike) -> ComplexArray:
     kk = np.asarray(k, dtype=float)
     if np.any(kk <= 0.0):
         raise InputError("reduced_frequency", kk.tolist() if kk.ndim else float(kk), "k > 0")
+    from scipy.special import hankel2  # on first use: a tenth of a second to import
+
     h1 = hankel2(1, kk)
     h0 = hankel2(0, kk)
     return h1 / (h1 + 1j * h0)

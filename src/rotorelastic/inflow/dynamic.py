@@ -140,10 +140,9 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import brentq
 
 from rotorelastic.errors import InputError, SolutionError
-from rotorelastic.numerics import gauss_legendre
+from rotorelastic.numerics import brentq, gauss_legendre
 
 MAX_HARMONICS = 16
 """Highest harmonic (and highest radial index less one) that the Peters–He matrices are

@@ -20,9 +20,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from scipy.optimize import brentq
-
 from rotorelastic.errors import InputError, SolutionError
+from rotorelastic.numerics import brentq
 
 
 @dataclass(frozen=True)
