@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -414,3 +415,25 @@ def test_beamdyn_primary_missing_blade_file(tmp_path):
         read_beamdyn(path)
     assert _field_of(excinfo) == f"{path}:18: BldFile"
     assert excinfo.value.value == "absent.inp"
+
+
+def test_a_beamdyn_file_with_a_mu_per_strain_is_a_case(tmp_path):
+    """BeamDyn's mu1..mu6 differ per strain (the NREL 5-MW BeamDyn file does so): the
+    case takes them as per-strain damping (``StructuralDamping.strain_proportional``, in
+    our strain order), where the reader once refused them."""
+    import yaml
+
+    from rotorelastic.config import build_blade, load_case
+
+    shutil.copy(BD, tmp_path / BD.name)
+    case = tmp_path / "case.yaml"
+    case.write_text(yaml.safe_dump({
+        "blade": {"file": {"format": "beamdyn", "path": BD.name}},
+        "rotor": {"blades": 3, "radius": "2 m", "hub_length": "0.2 m",
+                  "rotor_speed": "300 rpm"},
+    }))
+    damping = build_blade(load_case(case)).damping
+    table = read_beamdyn_blade(BD, radius=2.0, hub_radius=0.2)
+    assert damping is not None and damping.stiffness_proportional == 0.0
+    assert damping.strain_proportional == table.stiffness_damping
+    assert len(set(damping.strain_proportional)) == 6

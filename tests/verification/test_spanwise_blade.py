@@ -98,6 +98,30 @@ def test_rayleigh_damping_gives_beta_omega_over_two_at_rest():
     np.testing.assert_allclose(decay / omega, beta * omega / 2, rtol=1e-8)
 
 
+def test_per_strain_damping_damps_each_family_by_its_own_coefficient_at_rest():
+    """BeamDyn's per-strain stiffness-proportional damping (``strain_proportional``): on
+    the uniform, uncoupled blade at rest the damping matrix of each bending family is mu
+    of its strain times its stiffness, so a flap mode gets zeta = mu_flap omega / 2 and a
+    lag mode mu_lag omega / 2 exactly (exact solution of the decoupled M, C, K); six
+    equal coefficients are the Rayleigh beta to round-off."""
+    from rotorelastic.frames import GENERALIZED_STRAINS
+
+    mu = dict.fromkeys(GENERALIZED_STRAINS, 0.0) | {"bending_flap": 4e-3, "bending_lag": 1e-3}
+    damping = StructuralDamping(strain_proportional=tuple(mu[k] for k in GENERALIZED_STRAINS))
+    modes = rotating_modes(uniform_blade(damping), n_modes=6, rotor_speed=0.0, coriolis=True)
+    omega = np.hypot(modes.frequency, modes.decay_rate)
+    for kind, coefficient in (("flap", 4e-3), ("lag", 1e-3)):
+        sel = np.array([k.value == kind for k in modes.kinds])
+        assert sel.any()
+        np.testing.assert_allclose(modes.decay_rate[sel] / omega[sel],
+                                   coefficient * omega[sel] / 2, rtol=1e-8)
+    equal = rotating_modes(uniform_blade(StructuralDamping(strain_proportional=(2e-3,) * 6)),
+                           n_modes=6, rotor_speed=0.0, coriolis=True)
+    beta = rotating_modes(uniform_blade(StructuralDamping(stiffness_proportional=2e-3)),
+                          n_modes=6, rotor_speed=0.0, coriolis=True)
+    np.testing.assert_allclose(equal.decay_rate, beta.decay_rate, rtol=1e-12)
+
+
 def test_point_mass_is_the_limit_of_a_concentrated_section():
     """A 0.2 kg mass at r = 0.6 R as a point, and spread over elements of width d around
     it: the frequencies converge to the point mass's as d -> 0 (error ~ d^2)."""

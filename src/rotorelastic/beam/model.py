@@ -722,6 +722,12 @@ def discretize(blade: Blade, n_gauss: int = 6) -> BladeModel:
     if damping is not None and damping.stiffness_proportional > 0.0:
         beta = damping.stiffness_proportional * scales.rotor_speed  # by 1/Omega_ref
         c_s = beta * elastic_stiffness(model)
+    if damping is not None and any(damping.strain_proportional or ()):
+        mu = np.asarray(damping.strain_proportional) * scales.rotor_speed  # by 1/Omega_ref
+        weight = np.array([0.5 * (mu[i] + mu[j]) for i, j in STIFFNESS_ENTRIES])
+        per_strain = elastic_stiffness(dataclasses.replace(model,
+                                                           stiffness=model.stiffness * weight))
+        c_s = per_strain if c_s is None else c_s + per_strain
     if released and dampers.any():
         c_s = np.diag(dampers) if c_s is None else c_s + np.diag(dampers)
     if c_s is not None:

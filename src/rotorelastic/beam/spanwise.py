@@ -217,12 +217,21 @@ class StructuralDamping:
         Rayleigh coefficient beta (s): ``C = beta K_e`` with K_e the linear elastic
         stiffness of the nonrotating blade; a mode of nonrotating frequency omega gets
         zeta = beta omega / 2 (a loss factor eta = beta omega at that frequency).
+    strain_proportional : tuple of six floats, optional
+        A coefficient mu_k (s) per generalized strain (``frames.GENERALIZED_STRAINS``
+        order), BeamDyn's per-strain stiffness-proportional damping: the damping matrix
+        is assembled as the elastic stiffness with each section entry K_ij replaced by
+        (mu_i + mu_j) K_ij / 2, the symmetric part of BeamDyn's mu K (the two differ only
+        in the coupling entries between strains of different mu). With six equal
+        coefficients it is ``stiffness_proportional`` with beta = mu; both given, their
+        damping adds.
     """
 
     flap: float = 0.0
     lag: float = 0.0
     torsion: float = 0.0
     stiffness_proportional: float = 0.0
+    strain_proportional: tuple[float, ...] | None = None
 
     def __post_init__(self) -> None:
         for name in ("flap", "lag", "torsion"):
@@ -232,6 +241,13 @@ class StructuralDamping:
         beta = self.stiffness_proportional
         if not (np.isfinite(beta) and beta >= 0.0):
             raise InputError("damping.stiffness_proportional", beta, "beta >= 0 (s)")
+        mu = self.strain_proportional
+        if mu is not None:
+            values = tuple(float(m) for m in mu)
+            if len(values) != 6 or not all(np.isfinite(m) and m >= 0.0 for m in values):
+                raise InputError("damping.strain_proportional", mu,
+                                 "six coefficients mu >= 0 (s), one per generalized strain")
+            object.__setattr__(self, "strain_proportional", values)
 
     @property
     def modal(self) -> bool:
@@ -239,7 +255,8 @@ class StructuralDamping:
 
     @property
     def any(self) -> bool:
-        return self.modal or self.stiffness_proportional > 0.0
+        return (self.modal or self.stiffness_proportional > 0.0
+                or any(self.strain_proportional or ()))
 
 
 @dataclass(frozen=True)

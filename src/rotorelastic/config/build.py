@@ -459,24 +459,23 @@ def build_blade(
 
 def _file_damping(table, use: bool) -> StructuralDamping | None:
     """The structural damping a blade file gives (BModes/ElastoDyn modal ratios, BeamDyn
-    stiffness-proportional mu), unless the case gives ``blade.damping``."""
+    stiffness-proportional mu: one beta where the six are equal, else per strain,
+    ``StructuralDamping.strain_proportional``), unless the case gives ``blade.damping``."""
     if not use:
         return None
     modal = table.damping or {}
     mu = table.stiffness_damping
     beta = 0.0
+    per_strain = None
     if mu is not None and any(mu):
         if max(mu) - min(mu) > 1e-12 * max(abs(m) for m in mu):
-            raise InputError(
-                f"{table.source}: mu", list(mu),
-                "one stiffness-proportional coefficient for all strains (give blade.damping "
-                "to override the file's)",
-            )
-        beta = float(mu[0])
-    if not any(modal.values()) and beta == 0.0:
+            per_strain = tuple(float(m) for m in mu)  # BeamDyn's per-strain mu
+        else:
+            beta = float(mu[0])
+    if not any(modal.values()) and beta == 0.0 and per_strain is None:
         return None
     return StructuralDamping(modal.get("flap", 0.0), modal.get("lag", 0.0),
-                             modal.get("torsion", 0.0), beta)
+                             modal.get("torsion", 0.0), beta, per_strain)
 
 
 def _check_agrees(name: str, value: float, other: str, other_value: float) -> None:

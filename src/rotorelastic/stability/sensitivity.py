@@ -489,7 +489,8 @@ class ModalDamping:
 
     def perturbed(self, rotor: RotorModel, delta: float) -> RotorModel:
         # the modal damping matrix is linear in zeta; formed at zeta = 1/2 (ratios < 1)
-        half = StructuralDamping(**{self.kind.value: 0.5})
+        ratios = {"flap": 0.0, "lag": 0.0, "torsion": 0.0} | {self.kind.value: 0.5}
+        half = StructuralDamping(ratios["flap"], ratios["lag"], ratios["torsion"])
         bare = dataclasses.replace(rotor.beam, damping_matrix=None)
         c = 2.0 * _with_modal_damping(bare, rotor.modes, half, rotor.axial)
         base = rotor.beam.damping_matrix
