@@ -437,3 +437,35 @@ def test_a_beamdyn_file_with_a_mu_per_strain_is_a_case(tmp_path):
     assert damping is not None and damping.stiffness_proportional == 0.0
     assert damping.strain_proportional == table.stiffness_damping
     assert len(set(damping.strain_proportional)) == 6
+
+
+def test_the_beamdyn_primary_file_is_a_case_with_its_twist(tmp_path):
+    """``blade.file: {format: beamdyn_primary}`` (how OpenFAST users point at a BeamDyn
+    blade): the case's blade takes the key points' initial twist and length, which the
+    blade file alone does not hold; a curved reference line is refused naming kp_xr,
+    kp_yr and the line."""
+    import yaml
+
+    from rotorelastic.config import build_blade, load_case
+
+    for f in (BD_PRIMARY, BD):
+        shutil.copy(f, tmp_path / f.name)
+    case = tmp_path / "case.yaml"
+    case.write_text(yaml.safe_dump({
+        "blade": {"file": {"format": "beamdyn_primary", "path": BD_PRIMARY.name}},
+        "rotor": {"blades": 3, "radius": "2 m", "hub_length": "0.2 m",
+                  "rotor_speed": "300 rpm"},
+    }))
+    blade = build_blade(load_case(case))
+    table = read_beamdyn(BD_PRIMARY, hub_radius=0.2)
+    pitch = np.array([blade.pitch_at(r) for r in table.stations])
+    # the blade's built-in pitch carries the key points' twist (8, 4, 0 deg toward
+    # feather, ours negative), less its value at the root where the pitch is referred
+    np.testing.assert_allclose(pitch - pitch[0], np.array(table.twist) - table.twist[0],
+                               atol=1e-12)
+    assert np.ptp(pitch) == pytest.approx(np.radians(8.0))
+    bent = _edited(tmp_path, tmp_path / BD_PRIMARY.name,
+                   {13: "1.0000000E-02  0.0000000E+00  9.0000000E-01  4.0000000E+00"})
+    with pytest.raises(InputError) as excinfo:
+        read_beamdyn(bent)
+    assert _field_of(excinfo) == f"{bent}:13: kp_xr, kp_yr"

@@ -493,7 +493,9 @@ def read_blade_file(fmt: str, path: str, radius: float, hub_length: float):
         return bladefiles.read_elastodyn_blade(path, radius=radius, hub_radius=hub_length)
     if fmt == "beamdyn":
         return bladefiles.read_beamdyn_blade(path, radius=radius, hub_radius=hub_length)
-    raise InputError("blade.file.format", fmt, "bmodes, beamdyn or elastodyn")
+    if fmt == "beamdyn_primary":
+        return bladefiles.read_beamdyn(path, hub_radius=hub_length)
+    raise InputError("blade.file.format", fmt, "bmodes, beamdyn, beamdyn_primary or elastodyn")
 
 
 def blade_aero(case: Case) -> BladeAero:

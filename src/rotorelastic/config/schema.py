@@ -236,7 +236,10 @@ class RootSpec(Strict):
 class BladeFileSpec(Strict):
     """A blade read from a file another tool uses."""
 
-    format: Literal["bmodes", "beamdyn", "elastodyn"]
+    format: Literal["bmodes", "beamdyn", "beamdyn_primary", "elastodyn"] = Field(
+        description="bmodes (.bmi, naming its section file), elastodyn (blade file), "
+        "beamdyn (blade file) or beamdyn_primary (the primary input file, naming the blade "
+        "file: its key points give the initial twist and the length)")
     path: str = Field(description="The file (relative to the case file)")
 
 
