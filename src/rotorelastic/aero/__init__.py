@@ -4,6 +4,7 @@ Public API::
 
     # airfoil data
     AnalyticAirfoil, naca0012(), thin_airfoil(), C81Airfoil, parse_c81(text), format_c81(..)
+    parse_aerodyn_polar(text) -> C81Airfoil (an OpenFAST AirfoilInfo polar)
     StationAirfoils(radii, airfoils, constant) -> .at(points, reference): SpanwiseAirfoil
     # section kinematics
     SectionState, rigid_blade_state(..), section_kinematics(state, mu, lambda_i, ...)
@@ -28,7 +29,9 @@ from rotorelastic.aero.airfoil import (
     SpanwiseAirfoil,
     StationAirfoils,
     format_c81,
+    is_aerodyn_polar,
     naca0012,
+    parse_aerodyn_polar,
     parse_c81,
     tabulate,
     thin_airfoil,
@@ -98,7 +101,9 @@ __all__ = [
     "attached_flow_state_space",
     "dynamic_stall_response",
     "format_c81",
+    "is_aerodyn_polar",
     "naca0012",
+    "parse_aerodyn_polar",
     "parse_c81",
     "rigid_blade_state",
     "section_kinematics",

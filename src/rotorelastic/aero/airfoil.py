@@ -459,6 +459,87 @@ def parse_c81(text: str) -> C81Airfoil:
     return C81Airfoil(name=name or "unnamed", lift=lift, drag=drag, moment=moment)
 
 
+def is_aerodyn_polar(text: str) -> bool:
+    """Whether a text is an OpenFAST AirfoilInfo (AeroDyn) polar rather than a C81 table:
+    it has a ``NumAlf`` key line."""
+    return any(len(t := line.split()) > 1 and t[1] == "NumAlf" for line in text.splitlines())
+
+
+def parse_aerodyn_polar(text: str, name: str = "aerodyn") -> C81Airfoil:
+    """Parse the text of an OpenFAST AirfoilInfo (AeroDyn v15) polar (the caller reads the
+    file).
+
+    The file's key lines (``value Name ! comment``; lines starting with ``!`` are comments)
+    give ``NumTabs``; the table's ``NumAlf`` line is followed by that many rows of angle of
+    attack (deg), c_l, c_d and, where present, c_m about the quarter chord (nose up
+    positive; zero where the file has no c_m column, as AeroDyn reads it). One Reynolds
+    number, and no Mach number: the coefficients are the same at every Mach number, as
+    AeroDyn uses them outside its unsteady model. The unsteady-aerodynamics block
+    (InclUAdata) is read past; this package's Leishman–Beddoes constants come from the
+    airfoil itself.
+
+    Raises
+    ------
+    InputError
+        More than one table (several Reynolds numbers are not modelled), a row that is
+        not three or four numbers, angles that do not cover -180 to 180 deg, naming the
+        line.
+    """
+    lines = text.splitlines()
+
+    def key(label: str, start: int = 0) -> tuple[int, str]:
+        for n in range(start, len(lines)):
+            tokens = lines[n].split()
+            if len(tokens) > 1 and tokens[1] == label and not tokens[0].startswith("!"):
+                return n, tokens[0]
+        raise InputError(f"{name}: {label}", "missing", f"a line '<value> {label}'")
+
+    n_line, value = key("NumTabs")
+    try:
+        tables = int(value)
+    except ValueError:
+        raise InputError(f"{name}:{n_line + 1}: NumTabs", value, "an integer") from None
+    if tables != 1:
+        raise InputError(f"{name}:{n_line + 1}: NumTabs", tables,
+                         "1 (one table: several Reynolds numbers or control settings are "
+                         "not modelled; keep the table of the blade's Reynolds number)")
+    a_line, value = key("NumAlf", n_line)
+    try:
+        count = int(value)
+    except ValueError:
+        raise InputError(f"{name}:{a_line + 1}: NumAlf", value, "an integer") from None
+    rows: list[list[float]] = []
+    n = a_line + 1
+    while len(rows) < count:
+        if n >= len(lines):
+            raise InputError(f"{name}:{n}: NumAlf", count, f"{count} rows (the file ends "
+                             f"after {len(rows)})")
+        tokens = lines[n].split()
+        n += 1
+        if not tokens or tokens[0].startswith("!"):
+            continue
+        try:
+            values = [float(t) for t in tokens[:4]]
+        except ValueError:
+            raise InputError(f"{name}:{n}: table row", " ".join(tokens[:4]),
+                             "angle (deg), c_l, c_d and optionally c_m") from None
+        if len(values) < 3 or (rows and len(values) != len(rows[0])):
+            raise InputError(f"{name}:{n}: table row", " ".join(tokens),
+                             "three or four numbers, as the first row")
+        rows.append(values)
+    table = np.array(rows)
+    alpha = table[:, 0]
+    moment = table[:, 3] if table.shape[1] == 4 else np.zeros_like(alpha)
+    mach = np.array([0.0])
+
+    def coefficient(values, what: str) -> CoefficientTable:
+        return CoefficientTable(alpha, mach, values[:, None], name=f"{name}.{what}")
+
+    return C81Airfoil(name=name, lift=coefficient(table[:, 1], "lift"),
+                      drag=coefficient(table[:, 2], "drag"),
+                      moment=coefficient(moment, "moment"))
+
+
 def _fmt(x: float) -> str:
     """x in a 7-column field with as many decimals (up to 4) as fit."""
     for decimals in (4, 3, 2, 1, 0):

@@ -14,7 +14,9 @@ from rotorelastic.aero import (
     Compressibility,
     SectionLoadModel,
     StationAirfoils,
+    is_aerodyn_polar,
     naca0012,
+    parse_aerodyn_polar,
     parse_c81,
     thin_airfoil,
 )
@@ -253,7 +255,8 @@ class BladeAero:
 
 
 def airfoil_from_spec(spec: object, where: str, cache: dict | None = None):
-    """The airfoil of a case entry: a name, a C81 file (already resolved) or analytic."""
+    """The airfoil of a case entry: a name, a C81 table or an OpenFAST AeroDyn polar file
+    (already resolved; told apart by the polar's ``NumAlf`` line), or analytic."""
     cache = {} if cache is None else cache
     if isinstance(spec, AnalyticAirfoilSpec):
         return AnalyticAirfoil(
@@ -276,9 +279,11 @@ def airfoil_from_spec(spec: object, where: str, cache: dict | None = None):
             try:
                 text = Path(name).read_text("utf-8")
             except (OSError, UnicodeDecodeError):
-                raise InputError(where, name, "a readable C81 text file") from None
+                raise InputError(where, name, "a readable C81 or AeroDyn polar text "
+                                 "file") from None
             try:
-                cache[name] = parse_c81(text)
+                cache[name] = (parse_aerodyn_polar(text, Path(name).name)
+                               if is_aerodyn_polar(text) else parse_c81(text))
             except InputError as exc:
                 raise InputError(f"{where} ({name}): {exc.field}", exc.value, exc.allowed,
                                  exc.detail) from None

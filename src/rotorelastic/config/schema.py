@@ -166,7 +166,8 @@ class AnalyticAirfoilSpec(Strict):
 
 AirfoilSpec = Annotated[
     str | AnalyticAirfoilSpec,
-    Field(description='"naca0012", "thin", a C81 file (relative to the case), or analytic'),
+    Field(description='"naca0012", "thin", a C81 table or an OpenFAST AeroDyn polar file '
+          '(relative to the case), or analytic'),
 ]
 
 
