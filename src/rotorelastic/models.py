@@ -149,8 +149,8 @@ class Models:
         text = f"{self.aero.value} loads, {self.inflow.value} inflow"
         if self.dynamic_inflow is not PerturbationInflow.NONE:
             text += f", {self.dynamic_inflow.value} dynamic inflow"
-        if PerturbationInflow.PETERS_HE in (self.dynamic_inflow,) or (
-                self.inflow is SteadyInflow.PETERS_HE):
+        if PerturbationInflow.PETERS_HE is self.dynamic_inflow or (
+                SteadyInflow.PETERS_HE is self.inflow):
             text += f" ({self.harmonics} harmonics)"
         if self.fixed_frame:
             text += f", {len(self.fixed_frame)} fixed-frame subsystems"

@@ -417,22 +417,29 @@ def test_beamdyn_primary_missing_blade_file(tmp_path):
     assert excinfo.value.value == "absent.inp"
 
 
-def test_a_beamdyn_file_with_a_mu_per_strain_is_a_case(tmp_path):
-    """BeamDyn's mu1..mu6 differ per strain (the NREL 5-MW BeamDyn file does so): the
-    case takes them as per-strain damping (``StructuralDamping.strain_proportional``, in
-    our strain order), where the reader once refused them."""
+def _beamdyn_case_blade(tmp_path: Path, fmt: str, files: tuple[Path, ...]):
+    """The blade of a case holding ``files`` (copied beside it) as ``blade.file`` in
+    format ``fmt``, on a 2 m rotor with a 0.2 m hub."""
     import yaml
 
     from rotorelastic.config import build_blade, load_case
 
-    shutil.copy(BD, tmp_path / BD.name)
+    for f in files:
+        shutil.copy(f, tmp_path / f.name)
     case = tmp_path / "case.yaml"
     case.write_text(yaml.safe_dump({
-        "blade": {"file": {"format": "beamdyn", "path": BD.name}},
+        "blade": {"file": {"format": fmt, "path": files[0].name}},
         "rotor": {"blades": 3, "radius": "2 m", "hub_length": "0.2 m",
                   "rotor_speed": "300 rpm"},
     }))
-    damping = build_blade(load_case(case)).damping
+    return build_blade(load_case(case))
+
+
+def test_a_beamdyn_file_with_a_mu_per_strain_is_a_case(tmp_path):
+    """BeamDyn's mu1..mu6 differ per strain (the NREL 5-MW BeamDyn file does so): the
+    case takes them as per-strain damping (``StructuralDamping.strain_proportional``, in
+    our strain order), where the reader once refused them."""
+    damping = _beamdyn_case_blade(tmp_path, "beamdyn", (BD,)).damping
     table = read_beamdyn_blade(BD, radius=2.0, hub_radius=0.2)
     assert damping is not None and damping.stiffness_proportional == 0.0
     assert damping.strain_proportional == table.stiffness_damping
@@ -444,19 +451,7 @@ def test_the_beamdyn_primary_file_is_a_case_with_its_twist(tmp_path):
     blade): the case's blade takes the key points' initial twist and length, which the
     blade file alone does not hold; a curved reference line is refused naming kp_xr,
     kp_yr and the line."""
-    import yaml
-
-    from rotorelastic.config import build_blade, load_case
-
-    for f in (BD_PRIMARY, BD):
-        shutil.copy(f, tmp_path / f.name)
-    case = tmp_path / "case.yaml"
-    case.write_text(yaml.safe_dump({
-        "blade": {"file": {"format": "beamdyn_primary", "path": BD_PRIMARY.name}},
-        "rotor": {"blades": 3, "radius": "2 m", "hub_length": "0.2 m",
-                  "rotor_speed": "300 rpm"},
-    }))
-    blade = build_blade(load_case(case))
+    blade = _beamdyn_case_blade(tmp_path, "beamdyn_primary", (BD_PRIMARY, BD))
     table = read_beamdyn(BD_PRIMARY, hub_radius=0.2)
     pitch = np.array([blade.pitch_at(r) for r in table.stations])
     # the blade's built-in pitch carries the key points' twist (8, 4, 0 deg toward

@@ -46,7 +46,6 @@ from rotorelastic.constants import SEA_LEVEL_DENSITY, SEA_LEVEL_SPEED_OF_SOUND
 from rotorelastic.errors import InputError
 from rotorelastic.frames import GENERALIZED_STRAINS
 from rotorelastic.inflow import PerturbationInflow, SteadyInflow
-from rotorelastic.inflow.dynamic import MAX_HARMONICS
 from rotorelastic.models import Aerodynamics, Models, choice
 from rotorelastic.modes.basis import DEFAULT_BASIS, MODAL_AXIAL_BASIS
 from rotorelastic.rotor import AxialTreatment, RotorModel, build_rotor
@@ -651,10 +650,6 @@ def case_models(
         the models refuse (Peters–He inflow with Leishman–Beddoes loads).
     """
     case_dynamic, case_harmonics = perturbation_inflow(case)
-    if harmonics is not None and (isinstance(harmonics, bool) or not isinstance(harmonics, int)
-                                  or not 0 <= harmonics <= MAX_HARMONICS):
-        raise InputError("--inflow-harmonics", harmonics,
-                         f"an integer between 0 and {MAX_HARMONICS}")
     try:
         return Models(
             aero=Aerodynamics.QUASI_STEADY if aero is None else choice(Aerodynamics, aero,
@@ -666,6 +661,8 @@ def case_models(
             harmonics=case_harmonics if harmonics is None else harmonics,
         )
     except InputError as exc:
-        if exc.field == "inflow":
-            raise InputError("--inflow", exc.value, exc.allowed) from None
+        # the models name their fields; the options that set them are named here
+        option = {"inflow": "--inflow", "inflow_harmonics": "--inflow-harmonics"}
+        if exc.field in option and (exc.field != "inflow_harmonics" or harmonics is not None):
+            raise InputError(option[exc.field], exc.value, exc.allowed) from None
         raise

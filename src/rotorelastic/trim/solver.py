@@ -84,7 +84,7 @@ from numpy.typing import NDArray
 
 from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.inflow import Drees, InducedInflow, PittPetersSteady, UniformMomentum
-from rotorelastic.models import FlightCondition, Models, TrimKind
+from rotorelastic.models import HOVER_ADVANCE_RATIO, FlightCondition, Models, TrimKind
 from rotorelastic.response.blade import (
     BladeResponse,
     LoadCorrection,
@@ -634,7 +634,7 @@ def newton_trim(
         raise InputError("ct_sigma", target.ct_sigma,
                          "C_T / sigma > 0 in a propulsive trim (the thrust carries the "
                          "weight); zero thrust is a wind-tunnel trim")
-    if target.kind is TrimKind.PROPULSIVE and mu < 0.01:
+    if target.kind is TrimKind.PROPULSIVE and mu < HOVER_ADVANCE_RATIO:
         raise InputError("advance_ratio", mu,
                          "propulsive trim needs forward speed (mu >= 0.01); hover is a "
                          "wind-tunnel trim at zero shaft tilt")
