@@ -132,6 +132,7 @@ if TYPE_CHECKING:
     import xarray as xr
 
     from rotorelastic.stability.point import TrimmedStability
+    from rotorelastic.trim import TrimSettings
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -975,6 +976,34 @@ def _eigen_derivatives(matrix: FloatArray, d_matrix: FloatArray, targets: Comple
     return lam, d_lam, separation, condition
 
 
+def _exponent_derivatives(system: PeriodicLinearSystem, result: StabilityResult,
+                          derivs: FloatArray, repeated: float):
+    """d eta (p, modes) of the result's exponents for dA (p, ns, N, N), with each mode's
+    relative separation and condition number (the module docstring)."""
+    if result.method is StabilityMethod.CONSTANT:
+        d_mean = derivs.mean(axis=1)
+        _, d_eta, sep, cond = _eigen_derivatives(system.mean(), d_mean, result.exponents,
+                                                 repeated)
+    else:
+        if system.n_samples % 2:
+            raise InputError("samples", system.n_samples,
+                             "an even number (Magnus steps on the sample grid)")
+        a, omega, steps_exp = _magnus_steps(system, system.n_samples // 2)
+        phi = np.eye(system.size)
+        for e in steps_exp:
+            phi = e @ phi
+        lam, u, v, uv, sep, cond = _eigenvectors(phi, result.multipliers)
+        weights = _magnus_weights(a, omega, steps_exp, u, v, system.period)
+        d_lam = np.einsum("jmab,pjab->pm", weights, derivs) / uv[None, :]
+        d_lam[:, sep < repeated] = np.nan
+        miss = np.abs(lam - result.multipliers).max() / max(np.abs(lam).max(), 1e-300)
+        if miss > 1e-8:
+            raise InputError("result", f"multipliers off by {miss:.1e}",
+                             "a Floquet result of this system by the default Magnus steps")
+        d_eta = d_lam / (system.period * lam[None, :])
+    return d_eta, sep, cond
+
+
 def stability_sensitivity(
     rotor: RotorModel,
     equilibrium: Equilibrium,
@@ -1014,29 +1043,15 @@ def stability_sensitivity(
     params = tuple(standard_parameters(rotor) if parameters is None else parameters)
     if not params:
         raise InputError("parameters", "()", "at least one parameter")
-    ns = system.n_samples
-    derivs = system_derivatives(rotor, equilibrium, params, ns, relative_step, aero_step)
-    if result.method is StabilityMethod.CONSTANT:
-        d_mean = derivs.mean(axis=1)
-        _, d_eta, sep, cond = _eigen_derivatives(system.mean(), d_mean, result.exponents,
-                                                 repeated)
-    else:
-        if system.n_samples % 2:
-            raise InputError("samples", system.n_samples,
-                             "an even number (Magnus steps on the sample grid)")
-        a, omega, steps_exp = _magnus_steps(system, system.n_samples // 2)
-        phi = np.eye(system.size)
-        for e in steps_exp:
-            phi = e @ phi
-        lam, u, v, uv, sep, cond = _eigenvectors(phi, result.multipliers)
-        weights = _magnus_weights(a, omega, steps_exp, u, v, system.period)
-        d_lam = np.einsum("jmab,pjab->pm", weights, derivs) / uv[None, :]
-        d_lam[:, sep < repeated] = np.nan
-        miss = np.abs(lam - result.multipliers).max() / max(np.abs(lam).max(), 1e-300)
-        if miss > 1e-8:
-            raise InputError("result", f"multipliers off by {miss:.1e}",
-                             "a Floquet result of this system by the default Magnus steps")
-        d_eta = d_lam / (system.period * lam[None, :])
+    derivs = system_derivatives(rotor, equilibrium, params, system.n_samples, relative_step,
+                                aero_step)
+    d_eta, sep, cond = _exponent_derivatives(system, result, derivs, repeated)
+    return _sensitivity(rotor, params, result, d_eta, sep, cond, Held.EQUILIBRIUM)
+
+
+def _sensitivity(rotor: RotorModel, params: Sequence[Parameter], result: StabilityResult,
+                 d_eta: ComplexArray, separation: FloatArray, condition: FloatArray,
+                 held: Held) -> Sensitivity:
     return Sensitivity(
         parameters=tuple(p.name for p in params),
         units=tuple(p.units for p in params),
@@ -1048,10 +1063,10 @@ def stability_sensitivity(
         scales=np.array([normalizing_scale(p, rotor) for p in params]),
         d_damping=-d_eta.real,
         d_frequency=d_eta.imag,
-        separation=sep,
-        condition=cond,
+        separation=separation,
+        condition=condition,
         method=result.method,
-        held=Held.EQUILIBRIUM,
+        held=held,
     )
 
 
@@ -1144,22 +1159,72 @@ def retrimmed_sensitivity(
             sides.append(_nearest(other.result.exponents, res.exponents))
         d_eta[k] = (sides[0] - sides[1]) / (2 * h)
     n = len(res.labels)
-    return Sensitivity(
-        parameters=tuple(p.name for p in params),
-        units=tuple(p.units for p in params),
-        long_names=tuple(p.long_name for p in params),
-        labels=res.labels,
-        damping=res.damping.copy(),
-        frequency=res.frequency.copy(),
-        values=np.array([p.value(rotor) for p in params]),
-        scales=np.array([normalizing_scale(p, rotor) for p in params]),
-        d_damping=-d_eta.real,
-        d_frequency=d_eta.imag,
-        separation=np.full(n, np.nan),
-        condition=np.full(n, np.inf),
-        method=res.method,
-        held=Held.TRIM,
-    )
+    return _sensitivity(rotor, params, res, d_eta, np.full(n, np.nan), np.full(n, np.inf),
+                        Held.TRIM)
+
+
+def trimmed_sensitivity(
+    rotor: RotorModel,
+    point: TrimmedStability,
+    parameters: Sequence[Parameter],
+    *,
+    relative_step: float | None = None,
+    aero_step: float = AERO_STEP,
+    repeated: float = REPEATED,
+    settings: TrimSettings | None = None,
+) -> Sensitivity:
+    """Total derivatives through the trim without re-trimming: the trimmed equilibrium's
+    change by the implicit function theorem (``trim.derivative.trim_tangents``), and dA
+    as the central difference of the linearizations of the rotors at p +- h about the
+    equilibria moved to first order with them; then the exponents' derivatives by the
+    adjoint of the Magnus product, as the frozen sensitivities (the module docstring).
+
+    The same derivatives as :func:`retrimmed_sensitivity` (the same modal basis; the
+    trim's convergence and the step's truncation apart) for four linear blade responses,
+    one solve with the trim Jacobian and two linearizations per parameter, where that
+    takes two converged trims and two stability analyses.
+
+    Parameters
+    ----------
+    rotor : RotorModel
+        The rotor of ``point``.
+    point : TrimmedStability
+        The nominal point about a quasi-steady Newton trim (``stability.analyse`` of
+        ``trim.trim``), single blade.
+    parameters : sequence of Parameter
+    relative_step : float, optional
+        Central-difference step, a fraction of each parameter's scale (-); each
+        parameter's ``step`` by default.
+    aero_step : float
+        Forward-difference step of the aerodynamic Jacobian in the linearizations.
+    repeated : float
+        Relative eigenvalue separation below which derivatives are NaN (-).
+    settings : TrimSettings, optional
+        Those the trim was solved with (the default settings by default).
+    """
+    from rotorelastic.trim import TrimSettings as Settings
+    from rotorelastic.trim.derivative import trim_tangents
+
+    nominal = point.trim
+    if nominal is None or nominal.condition is None:
+        raise InputError("point", "an analysis about a fixed-control equilibrium",
+                         "a point about a trim (trim.trim)")
+    _single_blade(point)
+    params = tuple(parameters)
+    if not params:
+        raise InputError("parameters", "()", "at least one parameter")
+    steps = [(p.step if relative_step is None else relative_step) * p.scale(rotor)
+             for p in params]
+    sides = [(p.perturbed(rotor, h), p.perturbed(rotor, -h), h)
+             for p, h in zip(params, steps, strict=True)]
+    tangents = trim_tangents(rotor, nominal, sides, Settings() if settings is None else settings)
+    samples = point.system.n_samples
+    derivs = np.array([
+        (_matrices(ahead, t.ahead, samples, aero_step)
+         - _matrices(behind, t.behind, samples, aero_step)) / (2 * h)
+        for (ahead, behind, h), t in zip(sides, tangents, strict=True)])
+    d_eta, sep, cond = _exponent_derivatives(point.system, point.result, derivs, repeated)
+    return _sensitivity(rotor, params, point.result, d_eta, sep, cond, Held.TRIM)
 
 
 __all__ = [
@@ -1183,4 +1248,5 @@ __all__ = [
     "standard_parameters",
     "system_derivative",
     "system_derivatives",
+    "trimmed_sensitivity",
 ]
