@@ -15,7 +15,6 @@ import pytest
 
 from rotorelastic.config import load_case_data
 from rotorelastic.config.vehicle import build_vehicle
-from rotorelastic.errors import SolutionError
 from rotorelastic.models import FlightCondition, Models
 from rotorelastic.response.unsteady import correction_values, unsteady_option
 from rotorelastic.study.advance import stability_rotor
@@ -60,15 +59,39 @@ def test_forward_flight_reaches_the_fixed_point_with_bounded_shifts(model):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, raises=SolutionError, reason=(
-    "full-scale rotor, negative pitch-lag, mu = 0.35, C_T/sigma = 0.10 (Fig. 14): a trim "
-    "carrying the LB correction solves the corrected blade equations to convergence, and "
-    "they meet the analytic airfoil's lift jump at alpha = +-90 deg in reversed flow (time-FE "
-    "Newton two-cycles at a residual of 8e-6); 0.06 and 0.08 converge (23, 20 trims)"))
 def test_full_scale_fig14_high_thrust():
+    """Full-scale rotor, negative pitch-lag, mu = 0.35, C_T/sigma = 0.10 (Fig. 14). A trim
+    per correction solved the corrected blade equations to convergence and met the
+    analytic airfoil's lift jump at alpha = +-90 deg in reversed flow (time-FE Newton
+    two-cycles at a residual of 8e-6); the chord steps of ``trim.unsteady`` do not, and
+    the trim that settles them converges (measured: 21 corrections, the correction of
+    the final response the carried one to 4.3e-6 of its largest value)."""
     case = load_case_data({"preset": "fullscale_rotor",
                            "section": {"layup": "fullscale_negative_pitch_lag"}})
     rotor = stability_rotor(case)
+    lb = unsteady_option(rotor)
     tilt = drag_shaft_tilt(0.35, 0.10 * rotor.solidity, case.vehicle.flat_plate_area)
     sol = trim(rotor, FlightCondition(0.35, 0.10), WindTunnelTrim(tilt), UNSTEADY)
-    assert sol.converged
+    ut = sol.outer
+    assert sol.converged and ut.change_history[-1] <= 1e-6
+    used = np.concatenate([ut.correction.modal(np.arange(lb.grid) * 2 * np.pi / lb.grid)
+                           .ravel(), ut.correction.hub])
+    own = correction_values(rotor, lb, sol.controls, sol.flight, sol.response.solution)
+    assert np.abs(own - used).max() <= 1e-4 * np.abs(own).max()
+
+
+@pytest.mark.slow
+def test_a_start_at_its_own_trim_reaches_the_same_fixed_point(model):
+    """Started at its own quasi-steady trim the first trim takes no Newton step and keeps
+    no Jacobian for the chord steps (``trim.unsteady``): a corrected trim forms it first,
+    and the iteration reaches the fixed point of the cold start."""
+    rotor, vehicle, _ = model
+    condition, target = FlightCondition(0.2, 0.08), PropulsiveTrim(vehicle)
+    cold = trim(rotor, condition, target, UNSTEADY)
+    warm = trim(rotor, condition, target, UNSTEADY,
+                initial=cold.outer.start.variable_history[-1])
+    assert warm.outer.start.iterations == 0 and warm.outer.start.restart.jacobian is None
+    assert warm.converged and warm.outer.iterations > 1
+    # each stops within about 1e-6 rad of the fixed point (the iteration's tol)
+    np.testing.assert_allclose(warm.variable_history[-1], cold.variable_history[-1],
+                               atol=2e-6)

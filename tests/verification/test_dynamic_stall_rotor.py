@@ -342,12 +342,14 @@ def _preset_rotor(preset, airfoil):
 
 # (C_T/sigma) -> lag damping (per rev) QS, attached LB, dynamic stall; model rotor preset
 # (baseline layup) with the stalled NACA 0012 table, propulsive trim at mu = 0.35, each
-# trim carrying its own loads. Measured by this package (the values of the first run,
-# docs/theory/dynamic-stall-rotor.md), pinned against unnoticed change; no external
-# source gives them.
+# trim carrying its own loads. Measured by this package (docs/theory/dynamic-stall-rotor.md
+# has the values of the first run), pinned against unnoticed change; no external source
+# gives them. The LB and dynamic-stall pins are of the chord-step iteration
+# (``trim.unsteady``): within 4.4e-8 /rev of the fixed points solved to 1e-10 rad (the
+# trims per correction that gave the first pins: within 2.0e-7).
 MODEL_ROTOR_LAG = {
-    0.08: (0.028673122267088052, 0.027277839243857967, 0.041379515442537575),
-    0.10: (0.032204793469194457, 0.030560697185353355, 0.04110081027722741),
+    0.08: (0.028673122267088052, 0.027277949342367745, 0.04137934621255794),
+    0.10: (0.032204793469194457, 0.03056068058908173, 0.041100654151741405),
 }
 
 
@@ -369,9 +371,9 @@ def test_model_rotor_lag_damping_with_dynamic_stall(ct_sigma):
     p = analyse(rotor, dt)
     res, ueq = p.result, p.equilibrium
     assert ueq.stall is not None and ueq.stall.revolutions <= 6
-    assert dt.outer.iterations <= 20  # measured 16 at both thrusts
-    # the iteration stops at a trim change of 1e-6 rad; the pins are of the same path,
-    # reproducible to round-off
+    assert dt.outer.iterations <= 20  # measured 17 and 16 chord steps
+    # the iteration stops at chord steps of 2.5e-7 rad (trim.unsteady.SETTLE); the pins
+    # are of the same path, reproducible to round-off
     for got, pinned in zip((lag_qs, lag_lb, res.lag_damping), MODEL_ROTOR_LAG[ct_sigma],
                            strict=True):
         assert got == pytest.approx(pinned, abs=1e-8)

@@ -238,7 +238,8 @@ class OuterIteration:
         ``"peters-he"`` (the steady Peters–He inflow of the trimmed loads,
         ``trim.finite_state``).
     iterations : int
-        Trims after the starting one.
+        Trims after the starting one (Peters–He); corrections after it (load
+        correction: chord steps, ``trim.unsteady``).
     change_history : tuple of float
         Largest change per iteration (trim variables; Peters–He: inflow states).
     start : TrimSolution
