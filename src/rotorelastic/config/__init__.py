@@ -10,6 +10,7 @@ from rotorelastic.config.build import (
 from rotorelastic.config.loader import (
     load_case,
     load_case_data,
+    load_design,
     load_sweep,
     override,
     preset_layups,
@@ -30,6 +31,7 @@ __all__ = [
     "from_unit",
     "load_case",
     "load_case_data",
+    "load_design",
     "load_sweep",
     "override",
     "parse_quantity",

@@ -121,8 +121,16 @@ def build_box(
     if not thickness > 0:
         raise InputError(f"{where}.ply_thickness", thickness, "must be a positive length")
     layups = walls if walls is not None else resolve_walls(spec, where)
+    own = spec.wall_ply_thickness
+    per_wall = {name: thickness if own is None or getattr(own, name) is None
+                else float(getattr(own, name)) for name in layups}
+    for name, t in per_wall.items():
+        if not (math.isfinite(t) and t > 0):
+            raise InputError(f"{where}.wall_ply_thickness.{name}", t,
+                             "must be a positive length")
     laminates = {
-        name: Laminate.from_angles(parse_layup(text, f"{where}.walls.{name}"), material, thickness)
+        name: Laminate.from_angles(parse_layup(text, f"{where}.walls.{name}"), material,
+                                   per_wall[name])
         for name, text in layups.items()
     }
     masses = tuple(
@@ -276,7 +284,7 @@ def fe_box_section(spec: FESectionSpec, box: BoxSection, where: str = "section")
 
 
 _FE_BOX_ONLY = ("width", "height", "material", "ply_thickness", "layup", "walls",
-                "element_size")
+                "wall_ply_thickness", "element_size")
 _FE_MESH_ONLY = ("mesh_unit", "materials", "cell_data")
 
 

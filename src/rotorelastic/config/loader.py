@@ -527,3 +527,13 @@ def load_sweep(path: str | Path):
             cases.append(str(target.resolve()))
         spec = spec.model_copy(update={"axes": {**spec.axes, "case": cases}})
     return spec
+
+
+def load_design(path: str | Path):
+    """Read and validate a YAML design file (``config.schema.DesignSpec``)."""
+    from rotorelastic.config.schema import DesignSpec
+
+    p = Path(path)
+    if not p.is_file():
+        raise InputError("design file", str(p), "must be an existing YAML file")
+    return _validate(DesignSpec, read_yaml_text(read_text_file(p, "design file"), str(p)))

@@ -80,6 +80,15 @@ class WallsSpec(Strict):
     right: str = Field(description="Leading-edge wall")
 
 
+class WallThicknessSpec(Strict):
+    """Ply thickness of single walls, where it differs from the section's ``ply_thickness``."""
+
+    top: Length | None = None
+    bottom: Length | None = None
+    left: Length | None = Field(None, description="Trailing-edge wall")
+    right: Length | None = Field(None, description="Leading-edge wall")
+
+
 class PointMassSpec(Strict):
     """Nonstructural mass at a point of the section."""
 
@@ -104,6 +113,8 @@ class BoxSectionSpec(Strict):
     ply_thickness: Length | None = Field(None, description="Ply thickness (material default)")
     layup: str | None = Field(None, description="Preset layup name (Table 2 and others)")
     walls: WallsSpec | None = Field(None, description="Wall layups, if no preset is named")
+    wall_ply_thickness: WallThicknessSpec | None = Field(
+        None, description="Ply thickness of single walls (the others: ply_thickness)")
     centre: CentreSpec = Field(CentreSpec(), description="Box centre from the reference axis")
     nonstructural_mass: tuple[PointMassSpec, ...] = ()
     hoop_reduction: Literal["ply", "wall"] = Field(
@@ -175,6 +186,8 @@ class FESectionSpec(Strict):
     layup: str | None = Field(None, description="Preset layup name (Table 2 and others)")
     walls: WallsSpec | None = Field(
         None, description="Wall layups, if no preset is named; plies from the outer surface in")
+    wall_ply_thickness: WallThicknessSpec | None = Field(
+        None, description="Ply thickness of single walls (the others: ply_thickness)")
     centre: CentreSpec = Field(CentreSpec(), description="Box centre from the reference axis")
     nonstructural_mass: tuple[PointMassSpec, ...] = ()
     nu23: float = Field(
@@ -612,3 +625,85 @@ class SweepSpec(Strict):
     axes: dict[str, list[str | float | int]] = Field(
         description="Parameter name -> values; the sweep runs their product"
     )
+
+
+WallName = Literal["top", "bottom", "left", "right"]
+
+
+class DesignVariableSpec(Strict):
+    """One design variable of a design file: a ply angle or a ply thickness of some walls
+    of every box section it reaches."""
+
+    name: str = Field(description="Its name in the results", min_length=1)
+    type: Literal["angle", "thickness"] = Field(
+        description="A ply angle (the walls' plies turned to sign times it) or the walls' "
+        "ply thickness")
+    walls: dict[WallName, float] = Field(
+        description="The walls it sets, each with a sign (an angle's sign on that wall; a "
+        "thickness takes +1)", min_length=1)
+    plies: tuple[int, ...] | None = Field(
+        None, description="The plies it turns (angle), from 1 at the outer surface; default "
+        "every ply of the wall")
+    stations: tuple[int, ...] | None = Field(
+        None, description="The stations of a spanwise blade it sets (from 0); default every "
+        "station with a box section")
+    start: str | float = Field(description="Starting value (an angle or a length)")
+    lower: str | float = Field(description="Least value")
+    upper: str | float = Field(description="Largest value")
+
+
+class DesignConditionSpec(Strict):
+    """A flight condition of the objective."""
+
+    mu: float = Field(ge=0.0, le=0.5, description="Advance ratio")
+    ct_sigma: float | None = Field(None, gt=0.0, lt=0.3,
+                                   description="C_T / sigma (default the case's)")
+
+
+class FrequencyMarginSpec(Strict):
+    """Rotating frequencies kept a margin away from every integer per rev."""
+
+    modes: tuple[str, ...] = Field(
+        description='Modes by kind and number: "flap 1", "lag 1", "torsion 1", ...',
+        min_length=1)
+    margin: float = Field(gt=0.0, lt=0.5, description="Least distance from n/rev (per rev)")
+
+
+class SectionBoundsSpec(Strict):
+    """Bounds on the properties of every tailored section, [least, largest] (null: none)."""
+
+    axial: tuple[AxialStiffness | None, AxialStiffness | None] | None = Field(
+        None, description="EA")
+    torsion: tuple[BendingStiffness | None, BendingStiffness | None] | None = Field(
+        None, description="GJ")
+    flap: tuple[BendingStiffness | None, BendingStiffness | None] | None = Field(
+        None, description="EI about the chord line")
+    lag: tuple[BendingStiffness | None, BendingStiffness | None] | None = Field(
+        None, description="EI about the flapwise axis")
+    mass_per_length: tuple[MassPerLength | None, MassPerLength | None] | None = Field(
+        None, description="Mass per length")
+
+
+class DesignSpec(Strict):
+    """A design file (``rotorelastic tailor --design``): the design variables, the flight
+    conditions whose least lag damping is maximized, the constraints and the optimizer."""
+
+    variables: tuple[DesignVariableSpec, ...] = Field(min_length=1)
+    conditions: tuple[DesignConditionSpec, ...] = Field(
+        min_length=1, description="Flight conditions: the least lag damping over them is "
+        "maximized")
+    trim: Literal["propulsive", "wind-tunnel"] = Field(
+        "propulsive", description="Trim of every condition (hover: the thrust trim)")
+    frequency_margin: FrequencyMarginSpec | None = None
+    frequencies: dict[str, tuple[float | None, float | None]] = Field(
+        default_factory=dict, description='Rotating frequency bounds per rev by mode, e.g. '
+        '"torsion 1": [4.5, null]')
+    section_bounds: SectionBoundsSpec | None = None
+    method: Literal["slsqp", "cobyla"] = Field(
+        "slsqp", description="SLSQP with total derivatives through the trim, or COBYLA "
+        "(derivative-free)")
+    max_iterations: int = Field(30, ge=1, le=500, description="Optimizer iterations at most")
+    tolerance: float = Field(1e-4, gt=0.0, lt=1.0, description="Convergence tolerance "
+                             "(SLSQP: of the least damping over its start value; COBYLA: "
+                             "the final step as a fraction of each variable's range)")
+

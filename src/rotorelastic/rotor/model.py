@@ -286,6 +286,29 @@ class RotorModel:
         system = assemble(beam, self.q0, zero, zero, pitch=pitch)
         return dataclasses.replace(self, beam=beam, axial_lu=_axial_factor(system, self.axial))
 
+    def aligned_to(self, reference: RotorModel) -> RotorModel:
+        """This rotor with its basis vectors put in the order and signs of the nearest of
+        ``reference``'s (largest |cosine| on the mass-free dot product, a one-to-one
+        pairing), the modal mass with them: the same reduced model in coordinates that
+        vary smoothly between neighbouring designs, so that the difference of two
+        designs' linearizations is the derivative of one smooth family of matrices."""
+        a, b = reference.basis, self.basis
+        if a.shape != b.shape:
+            raise InputError("reference", f"a basis of shape {a.shape}",
+                             f"the same shape as this rotor's, {b.shape}")
+        cos = (a.T @ b) / np.outer(np.linalg.norm(a, axis=0), np.linalg.norm(b, axis=0))
+        order = [-1] * a.shape[1]
+        free = set(range(b.shape[1]))
+        for k in np.argsort(-np.abs(cos).max(axis=1)):  # the clearest pairs first
+            j = max(free, key=lambda c: abs(cos[k, c]))
+            order[k] = j
+            free.remove(j)
+        signs = np.sign(cos[np.arange(a.shape[1]), order])
+        signs[signs == 0] = 1.0
+        basis = b[:, order] * signs[None, :]
+        mass = self.modal_mass[np.ix_(order, order)] * np.outer(signs, signs)
+        return dataclasses.replace(self, basis=basis, modal_mass=mass)
+
     @property
     def basis_description(self) -> str:
         """The modal basis named by its modes ("8 rotating modes: 3 flap, 3 lag, 2 torsion")."""

@@ -977,9 +977,11 @@ def _eigen_derivatives(matrix: FloatArray, d_matrix: FloatArray, targets: Comple
 
 
 def _exponent_derivatives(system: PeriodicLinearSystem, result: StabilityResult,
-                          derivs: FloatArray, repeated: float):
+                          derivs: FloatArray, repeated: float,
+                          modes: Sequence[int] | None = None):
     """d eta (p, modes) of the result's exponents for dA (p, ns, N, N), with each mode's
-    relative separation and condition number (the module docstring)."""
+    relative separation and condition number (the module docstring); with ``modes``
+    (indices of the result's modes) the Floquet weights of those alone, NaN elsewhere."""
     if result.method is StabilityMethod.CONSTANT:
         d_mean = derivs.mean(axis=1)
         _, d_eta, sep, cond = _eigen_derivatives(system.mean(), d_mean, result.exponents,
@@ -993,8 +995,11 @@ def _exponent_derivatives(system: PeriodicLinearSystem, result: StabilityResult,
         for e in steps_exp:
             phi = e @ phi
         lam, u, v, uv, sep, cond = _eigenvectors(phi, result.multipliers)
-        weights = _magnus_weights(a, omega, steps_exp, u, v, system.period)
-        d_lam = np.einsum("jmab,pjab->pm", weights, derivs) / uv[None, :]
+        chosen = np.arange(len(lam)) if modes is None else np.asarray(modes, int)
+        weights = _magnus_weights(a, omega, steps_exp, u[:, chosen], v[:, chosen],
+                                  system.period)
+        d_lam = np.full((len(derivs), len(lam)), np.nan, complex)
+        d_lam[:, chosen] = np.einsum("jmab,pjab->pm", weights, derivs) / uv[None, chosen]
         d_lam[:, sep < repeated] = np.nan
         miss = np.abs(lam - result.multipliers).max() / max(np.abs(lam).max(), 1e-300)
         if miss > 1e-8:
@@ -1172,6 +1177,8 @@ def trimmed_sensitivity(
     aero_step: float = AERO_STEP,
     repeated: float = REPEATED,
     settings: TrimSettings | None = None,
+    forward: bool = False,
+    modes: Sequence[str] | None = None,
 ) -> Sensitivity:
     """Total derivatives through the trim without re-trimming: the trimmed equilibrium's
     change by the implicit function theorem (``trim.derivative.trim_tangents``), and dA
@@ -1201,6 +1208,14 @@ def trimmed_sensitivity(
         Relative eigenvalue separation below which derivatives are NaN (-).
     settings : TrimSettings, optional
         Those the trim was solved with (the default settings by default).
+    forward : bool
+        Forward differences from the nominal point instead of central ones: one
+        perturbed rotor, two linear responses and one linearization per parameter (and
+        one of the nominal point), at a truncation of first order in the step.
+    modes : sequence of str, optional
+        Labels of the modes whose derivatives are wanted (Floquet: the weights of the
+        Magnus adjoint, one Frechet derivative per mode and step, are formed for those
+        alone); the others are NaN. Every mode by default.
     """
     from rotorelastic.trim import TrimSettings as Settings
     from rotorelastic.trim.derivative import trim_tangents
@@ -1215,15 +1230,23 @@ def trimmed_sensitivity(
         raise InputError("parameters", "()", "at least one parameter")
     steps = [(p.step if relative_step is None else relative_step) * p.scale(rotor)
              for p in params]
-    sides = [(p.perturbed(rotor, h), p.perturbed(rotor, -h), h)
+    sides = [(p.perturbed(rotor, h), None if forward else p.perturbed(rotor, -h), h)
              for p, h in zip(params, steps, strict=True)]
     tangents = trim_tangents(rotor, nominal, sides, Settings() if settings is None else settings)
     samples = point.system.n_samples
-    derivs = np.array([
-        (_matrices(ahead, t.ahead, samples, aero_step)
-         - _matrices(behind, t.behind, samples, aero_step)) / (2 * h)
-        for (ahead, behind, h), t in zip(sides, tangents, strict=True)])
-    d_eta, sep, cond = _exponent_derivatives(point.system, point.result, derivs, repeated)
+    if forward:
+        here = _matrices(rotor, tangents[0].behind, samples, aero_step)
+        derivs = np.array([(_matrices(ahead, t.ahead, samples, aero_step) - here) / h
+                           for (ahead, _, h), t in zip(sides, tangents, strict=True)])
+    else:
+        derivs = np.array([
+            (_matrices(ahead, t.ahead, samples, aero_step)
+             - _matrices(behind, t.behind, samples, aero_step)) / (2 * h)
+            for (ahead, behind, h), t in zip(sides, tangents, strict=True)
+            if behind is not None])
+    chosen = None if modes is None else [point.result.index(m) for m in modes]
+    d_eta, sep, cond = _exponent_derivatives(point.system, point.result, derivs, repeated,
+                                             chosen)
     return _sensitivity(rotor, params, point.result, d_eta, sep, cond, Held.TRIM)
 
 
