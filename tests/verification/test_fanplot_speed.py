@@ -35,12 +35,13 @@ from rotorelastic.modes.steady import (
 from rotorelastic.section.properties import SectionMass, SectionProperties, ShearModel
 
 
-def _uniform(n_elements=16):
+def _uniform(n_elements=16, rotor_speed=6.0):
     """The peer benchmark's beam: EI_lag / EI_flap = 10, EA / EI_flap = 1e5 (m^-2)."""
     section = SectionProperties.from_engineering(
         axial=1e10, torsion=1e5, flap=1e5, lag=1e6,
         mass=SectionMass(10.0, inertia_flap=1e-6, inertia_lag=1e-6))
-    return Blade(radius=10.0, rotor_speed=6.0, sections=section, n_elements=n_elements)
+    return Blade(radius=10.0, rotor_speed=rotor_speed, sections=section,
+                 n_elements=n_elements)
 
 
 def _coupled(shear=ShearModel.KIM):
@@ -182,6 +183,18 @@ def test_newton_tangents_are_those_at_the_solution(name):
     fresh = assemble(model, q, rotor_speed=speeds, damping=False)
     for got, want in ((system.stiffness, fresh.stiffness), (system.mass, fresh.mass)):
         np.testing.assert_allclose(got, want, rtol=0, atol=1e-13 * np.abs(want).max())
+
+
+def test_newton_ends_at_its_first_tangent_far_above_the_nominal_speed():
+    """A case file's nominal speed need not be near the fan plot's speeds: the family
+    benchmark's soft uniform blade is built at 1 rad/s and swept to 60 rpm. The axial
+    predictor still solves the untwisted blade to round-off there, so Newton stops at
+    its first tangent and hands it, with the mass, to the modes."""
+    model = discretize(_uniform(13, rotor_speed=1.0))
+    speeds = np.linspace(0.0, 2 * np.pi, 33)
+    _, iterations, _, system = newton_system(model, speeds, mass=True)
+    assert iterations == 1
+    assert system is not None
 
 
 @pytest.mark.parametrize("name", list(BLADES))

@@ -19,6 +19,7 @@ from rotorelastic.beam.model import (
     Blade,
     BladeModel,
     assemble,
+    axial_residual,
     discretize,
     formed,
 )
@@ -207,10 +208,16 @@ def _axial_predictor(model: BladeModel, batch: tuple[int, ...], speed: NDArray |
     blade by the order of its length; the centrifugal tension is established first. The
     axial rows are linear in the axial DOF (the tension EA (u' + (v'^2 + w'^2) / 2) and
     the centrifugal load are), so one solve with the axial tangent K_uu at q = 0 gives
-    them (to round-off, which the first Newton step removes). At q = 0 the residual and
-    the tangent are quadratic in the rotor speed (the centrifugal terms, with Omega^2; no
-    rates, so no Coriolis terms): for a batch of speeds they are formed at two speeds, 0
-    and the nominal one, ``K(Omega) = K(0) + (Omega / Omega_ref)^2 (K(Omega_ref) - K(0))``.
+    them. At q = 0 the residual and the tangent are quadratic in the rotor speed (the
+    centrifugal terms, with Omega^2; no rates, so no Coriolis terms): for a batch of
+    speeds they are formed at two speeds, 0 and the largest of the batch, Omega_1,
+    ``K(Omega) = K(0) + (Omega / Omega_1)^2 (K(Omega_1) - K(0))`` (a factor of at most 1
+    on the difference, whose round-off is that of K(0): with the nominal speed in its
+    place a batch up to 6 Omega_ref left the solve's round-off at 1e-11 |q|). Where the
+    state solves the blade (below), one sweep of iterative refinement with that tangent,
+    on the axial residual at the state (``beam.model.axial_residual``), brings the axial
+    DOF to the round-off of the residual (about 1e-15 |q| where the solve alone left
+    5e-13), so that Newton ends at its first tangent (``ROUNDOFF_STEP``).
 
     Returns the state and whether the load at q = 0 has no other than axial components
     (a blade whose bending and torsion the centrifugal force does not load: the state is
@@ -219,10 +226,11 @@ def _axial_predictor(model: BladeModel, batch: tuple[int, ...], speed: NDArray |
     axial = np.array([name == "u" for name in model.dof_fields])
     q = np.zeros((*batch, model.n_dof))
     omega = np.broadcast_to(model.rotor_speed_ratio(speed), batch)
+    top = float(np.max(np.abs(omega), initial=0.0)) or 1.0  # Omega_1 / Omega_ref
     ends = assemble(model, np.zeros(model.n_dof),
-                    rotor_speed=np.array([0.0, model.scales.rotor_speed]), rates=False)
+                    rotor_speed=np.array([0.0, top * model.scales.rotor_speed]), rates=False)
     k_ends = formed(ends.stiffness)[:, axial][..., axial]
-    square = (omega**2)[..., None]
+    square = ((omega / top) ** 2)[..., None]
     r_ends = ends.residual[:, axial]
     residual = r_ends[0] + square * (r_ends[1] - r_ends[0])
     k_uu = k_ends[0] + square[..., None] * (k_ends[1] - k_ends[0])
@@ -231,7 +239,13 @@ def _axial_predictor(model: BladeModel, batch: tuple[int, ...], speed: NDArray |
         load = np.asarray(load, dtype=float)
         residual = residual - load[..., axial]
         axial_only = axial_only and not np.any(load[..., ~axial])
-    q[..., axial] = tangent_solver(k_uu)(-residual)
+    solve = tangent_solver(k_uu)
+    q[..., axial] = solve(-residual)
+    if axial_only:  # the state is the solution: refined to round-off
+        refined = axial_residual(model, q, rotor_speed=speed)
+        if load is not None:
+            refined = refined - load[..., axial]
+        q[..., axial] -= solve(refined)
     return q, axial_only
 
 
