@@ -5,12 +5,17 @@ its threads than computing (a CLI call ran 2-3x slower with OpenBLAS's default t
 :func:`one_blas_thread` limits BLAS and OpenMP pools to one thread for the duration of a
 call and restores the caller's setting afterwards, so a user's global configuration is
 never changed. Nested calls cost nothing extra. Without threadpoolctl it does nothing.
+The pools are found once for each set of imported modules (a new import may bring a
+pool with it): threadpoolctl's scan of the loaded libraries made each call cost 1-1.5 ms
+(measured 0.95-1.47 ms against 22-36 us with the pools kept), 2-3 % of a 13-element fan
+plot.
 """
 
 from __future__ import annotations
 
 import contextlib
 import functools
+import sys
 import threading
 from collections.abc import Callable, Iterator
 from typing import Any, TypeVar
@@ -18,6 +23,15 @@ from typing import Any, TypeVar
 F = TypeVar("F", bound=Callable[..., Any])
 
 _DEPTH = threading.local()
+
+
+@functools.lru_cache(maxsize=1)
+def _controller(modules: int) -> Any:
+    """threadpoolctl's controller of the pools loaded while ``modules`` modules are
+    imported (``len(sys.modules)``)."""
+    from threadpoolctl import ThreadpoolController
+
+    return ThreadpoolController()
 
 
 @contextlib.contextmanager
@@ -32,11 +46,9 @@ def blas_threads(limit: int = 1) -> Iterator[None]:
             _DEPTH.value = depth
         return
     try:
-        from threadpoolctl import threadpool_limits
+        limiter: Any = _controller(len(sys.modules)).limit(limits=limit)
     except ImportError:  # pragma: no cover - threadpoolctl is a dependency
-        limiter: Any = contextlib.nullcontext()
-    else:
-        limiter = threadpool_limits(limits=limit)
+        limiter = contextlib.nullcontext()
     _DEPTH.value = 1
     try:
         with limiter:

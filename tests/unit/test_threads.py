@@ -44,3 +44,29 @@ def test_the_rotating_modes_run_on_one_thread(monkeypatch):
     vibration.rotating_modes(build_blade(load_case_data({"preset": "model_rotor"})),
                              n_modes=4)
     assert seen and all(n == 1 for row in seen for n in row)
+
+
+def test_the_pools_are_found_once_for_each_set_of_imported_modules(monkeypatch):
+    import sys
+    import types
+
+    from rotorelastic import threads
+
+    made = []
+    real = threadpoolctl.ThreadpoolController
+
+    def counted():
+        made.append(1)
+        return real()
+
+    threads._controller.cache_clear()
+    monkeypatch.setattr(threadpoolctl, "ThreadpoolController", counted)
+    work = one_blas_thread(lambda: None)
+    work()
+    work()
+    assert len(made) == 1
+    monkeypatch.setitem(sys.modules, "_an_import_that_may_bring_a_pool",
+                        types.ModuleType("_an_import_that_may_bring_a_pool"))
+    work()
+    assert len(made) == 2
+    threads._controller.cache_clear()
