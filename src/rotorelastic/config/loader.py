@@ -26,6 +26,11 @@ MAX_YAML_NODES = 200_000
 """Largest document a case or sweep file may expand to (aliases counted each time they
 are used), which bounds the work of 'billion laughs' alias bombs."""
 
+YAML_LOADER: type = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+"""libyaml's parser with PyYAML's safe constructor where PyYAML was built with it, else
+the pure-Python safe loader: a case file was parsed twice in Python (2-4 ms, 7 % of a
+13-element fan plot from its case file), once in C takes 0.1 ms."""
+
 
 MAX_FILE_BYTES = 50_000_000
 
@@ -91,16 +96,23 @@ def _check_unique_keys(node: yaml.Node, source: str) -> None:
 
 
 def read_yaml_text(text: str, source: str) -> Any:
+    """The data of a YAML document, composed once: its nodes are checked (size once
+    aliases are expanded, keys given twice) and then constructed (safe tags only)."""
     try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-        if node is not None and _count_nodes(node, MAX_YAML_NODES) > MAX_YAML_NODES:
-            raise InputError(
-                source, f"more than {MAX_YAML_NODES} YAML nodes once aliases are expanded",
-                "a case-sized document (alias expansion is bounded)",
-            )
-        if node is not None:
+        loader = YAML_LOADER(text)
+        try:
+            node = loader.get_single_node()
+            if node is None:
+                return None
+            if _count_nodes(node, MAX_YAML_NODES) > MAX_YAML_NODES:
+                raise InputError(
+                    source, f"more than {MAX_YAML_NODES} YAML nodes once aliases are expanded",
+                    "a case-sized document (alias expansion is bounded)",
+                )
             _check_unique_keys(node, source)
-        return yaml.safe_load(text)
+            return loader.construct_document(node)
+        finally:
+            loader.dispose()
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown place"
