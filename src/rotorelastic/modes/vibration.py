@@ -277,10 +277,12 @@ def _eigen_lanczos(
     O(n b) per vector: the beam's matrices couple only the DOF of neighbouring
     elements); the Rayleigh-Ritz values of C on that space are the largest
     mu = 1 / lambda. The inverse-form spectrum falls off as 1 / lambda, so a space of
-    ``3 n_modes`` to ``4 n_modes`` vectors resolves the lowest modes to round-off; it
-    starts at ``3 n_modes`` and grows by
-    ``n_modes`` while a residual is above ``LANCZOS_TOLERANCE``, up to ``8 n_modes``
-    (and n / 2: a smaller pencil is left to the dense solver).
+    ``3 n_modes`` to ``4 n_modes`` vectors resolves the lowest modes to round-off; the
+    residuals are first looked at with ``3 n_modes`` vectors, and while one is above
+    ``LANCZOS_TOLERANCE`` the space grows by one block for each decade it is above (the
+    residuals fall by a factor of 30 to 400 a block from there on the blades of the fan
+    plot benchmarks: one decade a block does not stop short), up to ``8 n_modes``
+    vectors (and n / 2: a smaller pencil is left to the dense solver).
     The pencils are solved together, the B Cholesky factors stacked as one band matrix.
     The symmetric parts of k and m are used; ``bandwidth`` bounds their band where it is
     known.
@@ -320,15 +322,18 @@ def _eigen_lanczos(
     size = len(solved) * n
     if len(solved) < count:
         factors, m = factors[:, solved], m[solved]
-    factor = factors.reshape(kd + 1, size)
-    factor_t = _band_transpose(factor)
-    mass_band = _band_lower(m, kd)
+    # the band arrays in LAPACK's (Fortran) order, which the wrappers would otherwise
+    # copy at every product
+    factor = np.asfortranarray(factors.reshape(kd + 1, size))
+    factor_t = np.asfortranarray(_band_transpose(factor))
+    mass_band = np.asfortranarray(_band_lower(m, kd))
 
     def inverse_form(z: NDArray) -> NDArray:
         """C z for blocks z (B, n, p)."""
         x, _ = dtbtrs(factor_t, z.reshape(size, -1), uplo="U")
-        mx = np.column_stack([dsbmv(kd, 1.0, mass_band, x[:, j], lower=1)
-                              for j in range(x.shape[1])])
+        mx = np.empty(x.shape, order="F")
+        for j in range(x.shape[1]):
+            mx[:, j] = dsbmv(kd, 1.0, mass_band, x[:, j], lower=1)
         w, _ = dtbtrs(factor, mx, uplo="L")
         return w.reshape(len(solved), n, -1)
 
@@ -336,23 +341,28 @@ def _eigen_lanczos(
     basis = np.zeros((len(solved), last, n))  # orthonormal rows
     images = np.zeros((len(solved), last, n))  # C applied to them
     z = np.broadcast_to(start, (len(solved), n, p))
-    dim = 0
+    dim, check = 0, first
     while True:
         basis[:, dim : dim + p] = np.swapaxes(z, -1, -2)
         w = inverse_form(z)
         images[:, dim : dim + p] = np.swapaxes(w, -1, -2)
         dim += p
-        if dim >= first and (dim - first) % n_modes == 0:
+        if dim >= check:
             zz, cz = basis[:, :dim], images[:, :dim]
             h = zz @ np.swapaxes(cz, -1, -2)
             mu, y = np.linalg.eigh((h + np.swapaxes(h, -1, -2)) / 2)
             mu, y = mu[:, ::-1][:, :n_modes], y[:, :, ::-1][:, :, :n_modes]
             ritz = np.swapaxes(zz, -1, -2) @ y
             residual = np.swapaxes(cz, -1, -2) @ y - ritz * mu[:, None, :]
-            converged = (np.max(np.linalg.norm(residual, axis=-2), axis=-1)
-                         <= LANCZOS_TOLERANCE * mu[:, 0]) & np.all(mu > 0.0, axis=-1)
-            if np.all(converged) or dim + n_modes > last:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                excess = (np.max(np.linalg.norm(residual, axis=-2), axis=-1)
+                          / (LANCZOS_TOLERANCE * np.abs(mu[:, 0])))
+            converged = (excess <= 1.0) & np.all(mu > 0.0, axis=-1)
+            if np.all(converged) or dim + p > last:
                 break
+            worst = np.max(excess[~converged])
+            blocks = int(np.ceil(np.log10(worst))) if 10.0 < worst < np.inf else 1
+            check = dim + p * min(blocks, (last - dim) // p)
         zz = basis[:, :dim]
         for _ in range(2):
             w = w - np.swapaxes(zz, -1, -2) @ (zz @ w)
