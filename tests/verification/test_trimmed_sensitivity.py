@@ -119,3 +119,15 @@ def test_iterated_trim_is_refused(point):
     other = dataclasses.replace(pt.trim, models=Models(inflow=SteadyInflow.PETERS_HE))
     with pytest.raises(InputError, match="quasi-steady Newton trim"):
         trimmed_sensitivity(rotor, dataclasses.replace(pt, trim=other), [LockNumber()])
+
+
+def test_chosen_modes_alone(point):
+    """``modes=``: the Magnus weights of the chosen modes alone give their derivatives as
+    all modes' weights do (to 1e-12 relative on one BLAS thread; across thread counts the
+    aerodynamic difference quotients move them by 2e-7); the others are NaN."""
+    rotor, pt, got, _ = point
+    lag = pt.result.index("lag 1")
+    one = one_blas_thread(trimmed_sensitivity)(rotor, pt, PARAMETERS[:2], modes=["lag 1"])
+    np.testing.assert_allclose(one.d_damping[:, lag], got.d_damping[:2, lag], rtol=1e-12)
+    others = np.delete(one.d_damping, lag, axis=1)
+    assert np.isnan(others).all()

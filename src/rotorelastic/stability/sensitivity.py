@@ -1177,7 +1177,6 @@ def trimmed_sensitivity(
     aero_step: float = AERO_STEP,
     repeated: float = REPEATED,
     settings: TrimSettings | None = None,
-    forward: bool = False,
     modes: Sequence[str] | None = None,
 ) -> Sensitivity:
     """Total derivatives through the trim without re-trimming: the trimmed equilibrium's
@@ -1208,10 +1207,6 @@ def trimmed_sensitivity(
         Relative eigenvalue separation below which derivatives are NaN (-).
     settings : TrimSettings, optional
         Those the trim was solved with (the default settings by default).
-    forward : bool
-        Forward differences from the nominal point instead of central ones: one
-        perturbed rotor, two linear responses and one linearization per parameter (and
-        one of the nominal point), at a truncation of first order in the step.
     modes : sequence of str, optional
         Labels of the modes whose derivatives are wanted (Floquet: the weights of the
         Magnus adjoint, one Frechet derivative per mode and step, are formed for those
@@ -1230,20 +1225,14 @@ def trimmed_sensitivity(
         raise InputError("parameters", "()", "at least one parameter")
     steps = [(p.step if relative_step is None else relative_step) * p.scale(rotor)
              for p in params]
-    sides = [(p.perturbed(rotor, h), None if forward else p.perturbed(rotor, -h), h)
+    sides = [(p.perturbed(rotor, h), p.perturbed(rotor, -h), h)
              for p, h in zip(params, steps, strict=True)]
     tangents = trim_tangents(rotor, nominal, sides, Settings() if settings is None else settings)
     samples = point.system.n_samples
-    if forward:
-        here = _matrices(rotor, tangents[0].behind, samples, aero_step)
-        derivs = np.array([(_matrices(ahead, t.ahead, samples, aero_step) - here) / h
-                           for (ahead, _, h), t in zip(sides, tangents, strict=True)])
-    else:
-        derivs = np.array([
-            (_matrices(ahead, t.ahead, samples, aero_step)
-             - _matrices(behind, t.behind, samples, aero_step)) / (2 * h)
-            for (ahead, behind, h), t in zip(sides, tangents, strict=True)
-            if behind is not None])
+    derivs = np.array([
+        (_matrices(ahead, t.ahead, samples, aero_step)
+         - _matrices(behind, t.behind, samples, aero_step)) / (2 * h)
+        for (ahead, behind, h), t in zip(sides, tangents, strict=True)])
     chosen = None if modes is None else [point.result.index(m) for m in modes]
     d_eta, sep, cond = _exponent_derivatives(point.system, point.result, derivs, repeated,
                                              chosen)

@@ -30,9 +30,12 @@ basis included, its basis vectors put in the design's order and signs
 (``RotorModel.aligned_to``): the reduced models of neighbouring designs are then one
 smooth family of matrices, whose eigenvalue derivative is that of the objective the
 optimizer sees (the basis moves with the design: holding it fixed was measured to miss
-the derivative by 20 % to a factor of 4 on the model rotor's ply angles). Frequencies and
-section properties: central differences (a modal analysis or a section analysis per side,
-milliseconds).
+the derivative by 20 % to a factor of 4 on the model rotor's ply angles). The differences
+are central ones at 1e-3 of each variable's larger bound: two rebuilt rotors per variable,
+shared by the conditions, and two linearizations per variable and condition (forward
+differences, half of that, were measured to miss a small derivative near a stationary
+point by 20-50 %). Frequencies and section properties: central differences too (a modal
+or a section analysis per side, milliseconds).
 
 A design whose trim fails at some condition gets zeta_i = -1 /rev there with a zero
 derivative (far below any design, so the optimizer backs off), and is recorded.
@@ -533,6 +536,7 @@ class _Designs:
         self.counts = _Counts()
         self.progress = progress
         self.builds = _Builds(case, problem, self.shear)
+        self.last_trim: dict[int, NDArray] = {}
 
     def point(self, x: NDArray) -> DesignPoint:
         key = np.asarray(x, float).tobytes()
@@ -549,14 +553,19 @@ class _Designs:
         sections = _sections(c, self.shear, self.problem)
         rotor = stability_rotor(c, self.shear, blade=blade)
         damping, failed, steps = [], [], []
-        for step in walk(rotor, self.problem.conditions, self.target, case_models(c)):
+        models = case_models(c)
+        for i, condition in enumerate(self.problem.conditions):
+            # each condition's trim starts from the last design's trim there
+            step = next(walk(rotor, [condition], self.target, models,
+                             start=self.last_trim.get(i)))
             self.counts.trims += 1
             steps.append(step)
             if step.point is None:
                 damping.append(FAILED_DAMPING)
-                failed.append(f"mu = {step.condition.advance_ratio:g}: {step.error}")
+                failed.append(f"mu = {condition.advance_ratio:g}: {step.error}")
             else:
                 damping.append(step.point.lag_damping)
+                self.last_trim[i] = step.analysis.trim.variable_history[-1]
         self.counts.evaluations += 1
         return DesignPoint(x.copy(), np.array(damping), freqs, sections, tuple(failed)), \
             rotor, steps
@@ -577,7 +586,7 @@ class _Designs:
                     continue
                 res = step.analysis.result
                 lag = lag_mode_index(res.labels, res.damping)
-                sens = trimmed_sensitivity(rotor, step.analysis, params, forward=True,
+                sens = trimmed_sensitivity(rotor, step.analysis, params,
                                            modes=[res.labels[lag]])
                 grad[i] = sens.d_damping[:, lag]
             point = replace(point, gradient=grad)
@@ -593,12 +602,15 @@ class _Designs:
             if not len(base):
                 break
             h = RELATIVE_STEP * v.size
-            xs = x.copy()
-            xs[j] += h
-            c, blade = self.builds.blade(xs)
-            p = DesignPoint(xs, np.zeros(0), _frequencies(blade, self.problem.modes),
-                            _sections(c, self.shear, self.problem))
-            out[:, j] = (constraint_values(self.problem, p) - base) / h
+            sides = []
+            for sign in (1.0, -1.0):
+                xs = x.copy()
+                xs[j] += sign * h
+                c, blade = self.builds.blade(xs)
+                p = DesignPoint(xs, np.zeros(0), _frequencies(blade, self.problem.modes),
+                                _sections(c, self.shear, self.problem))
+                sides.append(constraint_values(self.problem, p))
+            out[:, j] = (sides[0] - sides[1]) / (2 * h)
         return out
 
 

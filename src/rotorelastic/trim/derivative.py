@@ -55,8 +55,7 @@ class TrimTangent:
     ----------
     ahead, behind : Equilibrium
         The equilibria of the rotors at p + h and p - h, to first order (their difference
-        over 2h is d(equilibrium)/dp to second order); ``behind`` the nominal one in a
-        forward difference.
+        over 2h is d(equilibrium)/dp to second order).
     variables : ndarray (n_variables,)
         dx/dp, the trim variables' derivative in ``TrimSolution.variable_names`` order.
     """
@@ -100,7 +99,7 @@ class _Linear:
 def trim_tangents(
     rotor: RotorModel,
     solution: TrimSolution,
-    perturbed: Sequence[tuple[RotorModel, RotorModel | None, float]],
+    perturbed: Sequence[tuple[RotorModel, RotorModel, float]],
     settings: TrimSettings = TrimSettings(),  # noqa: B008 (frozen, immutable default)
 ) -> list[TrimTangent]:
     """The trimmed equilibrium's change with each parameter (the module docstring).
@@ -112,9 +111,7 @@ def trim_tangents(
     solution : TrimSolution
         A converged quasi-steady Newton trim (``trim.trim``) of ``rotor``.
     perturbed : sequence of (rotor_ahead, rotor_behind, h)
-        Per parameter, the rotor at p + h and at p - h (same modal layout); a rotor behind
-        of None takes the nominal rotor at p for it, a forward difference (first order in
-        h), and ``TrimTangent.behind`` is then the nominal equilibrium.
+        Per parameter, the rotor at p + h and at p - h (same modal layout).
     settings : TrimSettings
         Those of the trim (its time mesh and force-summation azimuths).
 
@@ -143,15 +140,8 @@ def trim_tangents(
                          "a trim whose controls all act on its equilibrium")
     inverse = np.linalg.inv(jac)
     out = []
-    here: tuple[NDArray, Equilibrium] | None = None
     for ahead_rotor, behind_rotor, h in perturbed:
         ahead = _Linear(ahead_rotor, solution, settings, nodal, factor)
-        if behind_rotor is None:
-            if here is None:
-                here = (nominal.residual(x), nominal.equilibrium(x))
-            dx = -inverse @ ((ahead.residual(x) - here[0]) / h)
-            out.append(TrimTangent(ahead.equilibrium(x + h * dx), here[1], dx))
-            continue
         behind = _Linear(behind_rotor, solution, settings, nodal, factor)
         dx = -inverse @ ((ahead.residual(x) - behind.residual(x)) / (2 * h))
         out.append(TrimTangent(ahead.equilibrium(x + h * dx), behind.equilibrium(x - h * dx),
