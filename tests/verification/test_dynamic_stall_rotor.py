@@ -387,8 +387,10 @@ def test_model_rotor_lag_damping_with_dynamic_stall(ct_sigma):
     "C_T/sigma = 0.08: the quasi-steady trim needs 18.7 deg collective (lag damping "
     "0.0199 /rev), as the table's L-B 1989 fit stalls at 5.6 / 0.7 deg from zero lift at "
     "M = 0.7 / 0.8 and the advancing tip is at M ~ 0.94; the LB and dynamic-stall trims do "
-    "not settle in 30 load corrections (last change 5.1e-4 and 7.6e-3 rad); at 0.10 the "
-    "quasi-steady trim itself leaves the +-25 deg collective"))
+    "not settle (chord steps of 0.06-0.18 rad: the LB iterate's Mach number passes 1, the "
+    "dynamic-stall collective 25 deg; trims per correction did not settle in 30, last "
+    "change 5.1e-4 and 7.6e-3 rad); at 0.10 the quasi-steady trim itself leaves the +-25 "
+    "deg collective"))
 def test_full_scale_dynamic_stall_trim_with_the_full_mach_table():
     from rotorelastic.errors import SolutionError
     from rotorelastic.models import FlightCondition, Models

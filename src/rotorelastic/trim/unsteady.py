@@ -44,7 +44,7 @@ from dataclasses import replace
 import numpy as np
 from numpy.typing import NDArray
 
-from rotorelastic.errors import SolutionError
+from rotorelastic.errors import InputError, SolutionError
 from rotorelastic.inflow.drees import Drees
 from rotorelastic.numerics import anderson
 from rotorelastic.response.timefe import PeriodicSolution
@@ -62,6 +62,9 @@ from rotorelastic.trim.solver import (
     _Problem,
     newton_trim,
 )
+
+DIVERGED = 100.0
+"""A chord step this many times the smallest before it ends the iteration (diverging)."""
 
 SETTLE = 0.25
 """The chord steps stop at steps of ``SETTLE * tol``: a step of an iteration contracting by
@@ -103,8 +106,10 @@ def unsteady_trim(
     Raises
     ------
     SolutionError
-        If the iteration does not settle in ``max_iterations``; a ``TrimError`` of a
-        trim as it is, or of the collective leaving ``settings.max_collective``.
+        If the iteration does not settle in ``max_iterations``, diverges (a step
+        ``DIVERGED`` times the smallest, or an iterate outside the section loads' range);
+        a ``TrimError`` of a trim as it is, or of the collective leaving
+        ``settings.max_collective``.
     """
     qs = newton_trim(rotor, advance_ratio, target, settings, inflow, initial=initial)
     sol, history = qs, []
@@ -172,17 +177,26 @@ def _chord_iteration(rotor: RotorModel, aero: UnsteadyAero, advance_ratio: float
                             tuple(history), dict(zip(start.variable_names, map(float, x),
                                                      strict=True)))
         controls = Controls(float(x[0]), float(x[1]), float(x[2]))
-        values = correction_values(rotor, aero, controls, problem.flight(x),
-                                   PeriodicSolution(settings.mesh, nodal, True, 0))
-        problem.correction = correction_of(values, aero.grid)
-        problem.nodal = nodal
-        ev = problem.linear(x)
+        try:
+            values = correction_values(rotor, aero, controls, problem.flight(x),
+                                       PeriodicSolution(settings.mesh, nodal, True, 0))
+            problem.correction = correction_of(values, aero.grid)
+            problem.nodal = nodal
+            ev = problem.linear(x)
+        except InputError as exc:  # a diverging iterate (a section's Mach number past 1)
+            raise SolutionError(f"unsteady trim did not settle: a chord step left the "
+                                f"section loads' range ({exc.field}: {exc.allowed})",
+                                tuple(history)) from None
         step = np.linalg.solve(jacobian, -ev.residual)
         stepped = ev.response.solution.nodal + np.tensordot(step, problem.sensitivity, axes=1)
         change = float(np.abs(step).max())
         history.append(change)
         if not (np.isfinite(change) and np.all(np.isfinite(stepped))):
             raise SolutionError("unsteady trim: a chord step is not finite", tuple(history))
+        if change > DIVERGED * min(history):
+            raise SolutionError(f"unsteady trim did not settle: the chord steps diverge "
+                                f"(step {change:.3g}, smallest {min(history):.3g})",
+                                tuple(history))
         moved = float(np.abs(stepped - nodal).max())
         if (change <= SETTLE * tol
                 and moved <= SETTLE * tol * max(1.0, float(np.abs(stepped).max()))):
