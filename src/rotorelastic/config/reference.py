@@ -22,13 +22,15 @@ from rotorelastic.config.units import DIMENSIONS
 PAGE = Path(__file__).parents[3] / "docs" / "case-file-reference.md"
 
 _ORDER = (
-    "Case", "RotorSpec", "BoxSectionSpec", "WallsSpec", "PointMassSpec", "CentreSpec",
+    "Case", "RotorSpec", "BoxSectionSpec", "WallsSpec", "WallThicknessSpec", "PointMassSpec",
+    "CentreSpec",
     "EngineeringSectionSpec", "MatrixSectionSpec", "FESectionSpec", "FEMeshRegionSpec",
     "MaterialSpec",
     "BladeSpec",
     "StationSpec", "AnalyticAirfoilSpec", "ConcentratedMassSpec", "DampingSpec", "RootSpec",
     "PitchBearingSpec", "BladeFileSpec", "AeroDynSpec", "VehicleSpec", "FlightSpec",
-    "BodySpec", "BodyCoordinateSpec", "DissimilarBladeSpec", "SweepSpec",
+    "BodySpec", "BodyCoordinateSpec", "DissimilarBladeSpec", "SweepSpec", "DesignSpec",
+    "DesignVariableSpec", "DesignConditionSpec", "FrequencyMarginSpec", "SectionBoundsSpec",
 )
 
 
