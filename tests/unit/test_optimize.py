@@ -145,3 +145,28 @@ def test_a_basis_aligned_to_its_own_permutation_is_itself(case):
     back = other.aligned_to(rotor)
     np.testing.assert_array_equal(back.basis, rotor.basis)
     np.testing.assert_array_equal(back.modal_mass, rotor.modal_mass)
+
+
+def test_a_variable_reaches_the_stations_it_names():
+    """A spanwise blade: a variable with ``stations: [2]`` sets that station's box alone;
+    without ``stations`` every box station; the root fitting (no box) keeps its section."""
+    box = {"type": "box", "width": "0.72713 in", "height": "0.37604 in",
+           "material": "AS4/3501-6", "layup": "baseline"}
+    props = {"type": "properties", "axial": "1e7 N", "torsion": "20 N*m^2",
+             "flap": "30 N*m^2", "lag": "600 N*m^2", "mass_per_length": "0.4 kg/m",
+             "shear_chordwise": "1e6 N", "shear_flapwise": "5e5 N"}
+    case = load_case_data({"preset": "model_rotor", "blade": {"stations": [
+        {"radius": "0.792 in", "section": props},
+        {"radius": "10 in", "section": box},
+        {"radius": "52.8 in", "section": box}]}})
+    tip_only = design_problem(_spec(variables=[{**ANGLE, "stations": [2]}]), case)
+    c = design_case(case, tip_only, [33.0])
+    assert c.blade.stations[0].section == case.blade.stations[0].section
+    assert parse_layup(c.blade.stations[2].section.walls.right)[:2] == (33.0, 33.0)
+    assert parse_layup(c.blade.stations[1].section.walls.right)[:2] != (33.0, 33.0)
+    every = design_problem(_spec(), case)
+    c = design_case(case, every, [33.0])
+    for k in (1, 2):
+        assert parse_layup(c.blade.stations[k].section.walls.left)[:2] == (-33.0, -33.0)
+    with pytest.raises(InputError, match=r"variables\[0\].stations"):
+        design_problem(_spec(variables=[{**ANGLE, "stations": [0]}]), case)
