@@ -76,3 +76,22 @@ def test_stability_point_for_the_ratio(benchmark, model):
         point = benchmark.pedantic(trimmed_stability, args=(rotor, vehicle, CT_SIGMA, MU),
                                    rounds=3, warmup_rounds=1)
     assert point.lag_damping > 0
+
+
+def test_total_sensitivities_through_the_trim(benchmark, model):
+    """The total derivatives of every mode through the trim (``trimmed_sensitivity``:
+    the implicit function theorem on the converged trim, two linearizations per
+    parameter) for all 31 parameters, beside the point; ``extra_info["ratio"]`` the ratio
+    of the medians."""
+    from rotorelastic.stability.sensitivity import trimmed_sensitivity
+
+    rotor, vehicle, point = model
+    params = standard_parameters(rotor)
+    with blas_threads(1):
+        sens = benchmark.pedantic(trimmed_sensitivity, args=(rotor, point, params), rounds=3,
+                                  warmup_rounds=1)
+        t_point = _median(lambda: trimmed_stability(rotor, vehicle, CT_SIGMA, MU))
+    benchmark.extra_info["parameters"] = len(params)
+    benchmark.extra_info["point_s"] = t_point
+    benchmark.extra_info["ratio"] = benchmark.stats.stats.median / t_point
+    assert sens.d_damping.shape == (len(params), len(point.result.labels))
