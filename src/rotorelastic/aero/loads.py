@@ -340,11 +340,16 @@ class LeishmanBeddoes:
         return alpha_qc - self.airfoil.zero_lift_angle(fw.mach), q
 
     def state_derivative(
-        self, kin: SectionKinematics, geometry: SectionGeometry, states: ArrayLike
+        self, kin: SectionKinematics, geometry: SectionGeometry, states: ArrayLike,
+        channels: AttachedFlowChannels | None = None,
     ) -> tuple[FloatArray, SectionLoads]:
-        """State derivatives (..., 8) (rad) and loads at the given states (rad time)."""
+        """State derivatives (..., 8) (rad) and loads at the given states (rad time).
+
+        ``channels``: :meth:`channels` of the same kinematics and geometry where the
+        caller has them (they are not formed again).
+        """
         fw = _forward(kin, geometry)
-        ch = self._channels(fw)
+        ch = self._channels(fw) if channels is None else channels
         alpha_in, q = self._inputs(fw)
         x = np.asarray(states, dtype=float)
         if x.shape[-1:] != (N_STATES,):

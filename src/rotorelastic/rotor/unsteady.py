@@ -337,7 +337,7 @@ def evaluate_state(rotor: RotorModel, aero: UnsteadyAero, controls: Controls, fl
     deficiency = u_s - p_s * x_s  # X = E u - p x, the state rate
     full = np.zeros((*deficiency.shape[:-1], N_STATES))
     full[..., chan] = deficiency
-    loads, history = _loads_with_deficiency(lb, kin, geom, uj, ch.poles, full[..., smap, :],
+    loads, history = _loads_with_deficiency(lb, kin, geom, uj, ch, full[..., smap, :],
                                             aero, stall, history=True)
     fl = field_loads(loads, rotor.beam.blade.precone, qs.field_loads.shape[:-1],
                      rotor.aero_weight)
@@ -363,16 +363,18 @@ def evaluate_state(rotor: RotorModel, aero: UnsteadyAero, controls: Controls, fl
     )
 
 
-def _loads_with_deficiency(lb, kin, geom, uj, poles, deficiency, aero=None, stall=None,
+def _loads_with_deficiency(lb, kin, geom, uj, channels, deficiency, aero=None, stall=None,
                            history=False):
     """LB loads at every Gauss point with the given lift deficiencies X (..., ng, 8).
 
     The Gauss point's own equivalent states x = (E u - X) / p give exactly
     y = direct u + W X through the model's ``state_derivative``. With ``stall`` (see
     :func:`unsteady_loads`) the dynamic-stall increments are added at every Gauss point;
-    ``history=True`` returns (loads, the StallHistory used or None).
+    ``history=True`` returns (loads, the StallHistory used or None). ``channels``: the
+    model's channels at these kinematics (``lb.channels(kin, geom)``).
     """
-    loads = lb.state_derivative(kin, geom, (uj - deficiency) / poles)[1]
+    loads = lb.state_derivative(kin, geom, (uj - deficiency) / channels.poles,
+                                channels=channels)[1]
     used = None
     if stall is not None:
         if aero is None or aero.tables is None:
@@ -382,7 +384,7 @@ def _loads_with_deficiency(lb, kin, geom, uj, poles, deficiency, aero=None, stal
         airfoil = lb.airfoil
         mach = kin.mach
         rev = kin.reversed_flow
-        cna = lb.channels(kin, geom).direct[..., 0, 0]
+        cna = channels.direct[..., 0, 0]
         x34 = uj[..., 0]  # alpha_qc - alpha0 + q / 2 of the airfoil meeting the air
         alpha_e = x34 - lb.constants.A1 * deficiency[..., 0] - lb.constants.A2 * deficiency[..., 1]
         cnc = cna * alpha_e
@@ -485,7 +487,7 @@ def aero_state_jacobians(rotor: RotorModel, evaluation: UnsteadyEvaluation,
     p_s = ch.poles[..., pts, :]
     deficiency = np.zeros((*p_s.shape[:-1], N_STATES))
     deficiency[..., chan] = uj[..., pts, :][..., chan] - p_s[..., chan] * x
-    base = field_loads(_loads_with_deficiency(lb, kin, geom, uj, ch.poles,
+    base = field_loads(_loads_with_deficiency(lb, kin, geom, uj, ch,
                                               deficiency[..., smap, :], aero, stall),
                        rotor.beam.blade.precone, shape, rotor.aero_weight)
     owner = np.zeros((ng, ns))
@@ -493,7 +495,7 @@ def aero_state_jacobians(rotor: RotorModel, evaluation: UnsteadyEvaluation,
     dg = np.empty((nq, n, ne, ns, chan.size))
 
     def loads_at(dd):
-        return field_loads(_loads_with_deficiency(lb, kin, geom, uj, ch.poles, dd[..., smap, :],
+        return field_loads(_loads_with_deficiency(lb, kin, geom, uj, ch, dd[..., smap, :],
                                                   aero, stall),
                            rotor.beam.blade.precone, shape, rotor.aero_weight)
 

@@ -163,17 +163,21 @@ def unsteady_channels(
     Forward differences (``step``) of the LB aerodynamic modal loads, of the state rates
     x' = E u - p x and of the load integrals (from the LB section loads) in the physical
     directions of the modal coordinates and rates (``rotor.jacobian.modal_directions``),
-    in each aerodynamic state and in each inflow shape; separated-flow states, where the
-    equilibrium has them, frozen as in ``stability.unsteady.linearize_unsteady``.
+    in the aerodynamic states and in each inflow shape; separated-flow states, where the
+    equilibrium has them, frozen as in ``stability.unsteady.linearize_unsteady``. A Gauss
+    point's loads depend on its own station's states alone, so one direction moves a
+    channel at every station and the load integrals' change is split by station: the
+    differences of the per-state directions, in a third of the evaluations.
     """
     sel, psi, r, rd, x = state_samples(equilibrium, samples)
     nq, n = r.shape
-    xshape = x.shape[1:]
-    na = int(np.prod(xshape))
+    xshape = x.shape[1:]  # (elements, stations, channels)
+    na, nc = int(np.prod(xshape)), xshape[-1]
     nf = len(shapes)
     radius = rotor.stations
     f = shape_values(rotor, shapes)
-    n_dir = 1 + 2 * n + na + nf
+    s0, a0 = 1 + 2 * n, 1 + 2 * n + nc  # the first state and inflow directions
+    n_dir = a0 + nf
     # physical directions of dr, dr' (the tangent linearization's: the axial DOF follow
     # their linearized condensation); the states and inflow directions move nothing
     *_, state, _, _, g_q, e_d, w_q = structural_tangents(rotor, equilibrium.controls, psi,
@@ -184,10 +188,11 @@ def unsteady_channels(
     qqd = np.repeat(state.qd[:, None], n_dir, axis=1)
     qq[:, 1:1 + 2 * n] += step * dq
     qqd[:, 1:1 + 2 * n] += step * dqd
-    xx = np.repeat(x.reshape(nq, 1, na), n_dir, axis=1)
-    xx[:, 1 + 2 * n:1 + 2 * n + na] += step * np.eye(na)
+    xx = np.repeat(x[:, None], n_dir, axis=1)
+    for j in range(nc):  # channel j at every station
+        xx[:, s0 + j, ..., j] += step
     shift = np.zeros((nq, n_dir, *radius.shape))
-    shift[:, 1 + 2 * n + na:] = step * f[None]
+    shift[:, a0:] = step * f[None]
     flight = dataclasses.replace(equilibrium.flight, inflow=ShiftedInflow(
         equilibrium.flight.inflow, shift.reshape(nq * n_dir, *radius.shape)))
     stall = None if equilibrium.stall is None else equilibrium.stall.take(
@@ -196,15 +201,18 @@ def unsteady_channels(
                        np.zeros((nq * n_dir, nd)), np.repeat(state.pitch, n_dir))
     ev = evaluate_state(rotor, aero, equilibrium.controls, flight, batch,
                         xx.reshape(nq * n_dir, *xshape), structure=False, stall=stall)
-    integrals = np.einsum("peg,keg->pk", normal_force(rotor, ev.sections),
-                          f).reshape(nq, n_dir, nf)
+    force = normal_force(rotor, ev.sections)
+    integrals = np.einsum("peg,keg->pk", force, f).reshape(nq, n_dir, nf)
     residual = ev.residual.reshape(nq, n_dir, n)
     rate = ev.state_rate.reshape(nq, n_dir, na)
 
     def d(values, lo, hi):
         return np.transpose((values[:, lo:hi] - values[:, :1]) / step, (0, 2, 1))
 
-    a0 = 1 + 2 * n + na
+    force = force.reshape(nq, n_dir, *force.shape[1:])
+    owner = np.eye(xshape[1])[aero.station_map(force.shape[-1])]  # (n_gauss, stations)
+    loads_states = np.einsum("pceg,keg,gs->pkesc", (force[:, s0:a0] - force[:, :1]) / step,
+                             f, owner).reshape(nq, nf, na)
     return InflowChannels(
         psi,
         forcing=d(residual, a0, n_dir),
@@ -212,7 +220,7 @@ def unsteady_channels(
         loads_rd=d(integrals, 1 + n, 1 + 2 * n),
         loads_inflow=d(integrals, a0, n_dir),
         state_forcing=d(rate, a0, n_dir),
-        loads_states=d(integrals, 1 + 2 * n, a0),
+        loads_states=loads_states,
     )
 
 
