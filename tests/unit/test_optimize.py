@@ -170,3 +170,16 @@ def test_a_variable_reaches_the_stations_it_names():
         assert parse_layup(c.blade.stations[k].section.walls.left)[:2] == (-33.0, -33.0)
     with pytest.raises(InputError, match=r"variables\[0\].stations"):
         design_problem(_spec(variables=[{**ANGLE, "stations": [0]}]), case)
+
+
+def test_slsqp_refuses_an_iterated_trim_before_any_work():
+    """The derivatives through the trim are those of the single blade's quasi-steady
+    Newton trim: a case with the Peters–He inflow (an iteration of trims) or with dynamic
+    inflow states is refused for slsqp (cobyla takes it)."""
+    from rotorelastic.study.optimize import optimize_design
+
+    for flight in ({"inflow": "peters-he"}, {"dynamic_inflow": "pitt-peters"}):
+        case = load_case_data({"preset": "model_rotor", "section": {"layup": "baseline"},
+                               "flight": flight})
+        with pytest.raises(InputError, match="method"):
+            optimize_design(case, design_problem(_spec(), case))

@@ -74,7 +74,7 @@ from rotorelastic.config.schema import (
 from rotorelastic.config.units import parse_quantity
 from rotorelastic.config.vehicle import case_target
 from rotorelastic.errors import InputError, SolutionError
-from rotorelastic.models import FlightCondition, TrimKind
+from rotorelastic.models import FlightCondition, PerturbationInflow, SteadyInflow, TrimKind
 from rotorelastic.modes import rotating_modes
 from rotorelastic.rotor import RotorModel
 from rotorelastic.section import ShearModel
@@ -670,6 +670,15 @@ def optimize_design(case, problem: DesignProblem, *, method: str | None = None,
     how = problem.method if method is None else method
     if how not in ("slsqp", "cobyla"):
         raise InputError("method", how, "slsqp or cobyla")
+    if how == "slsqp":
+        models = case_models(case)
+        if (models.aero.has_states or models.inflow is SteadyInflow.PETERS_HE
+                or models.dynamic_inflow is not PerturbationInflow.NONE
+                or models.fixed_frame):
+            raise InputError("method", "slsqp",
+                             f"the single blade with quasi-steady loads and a steady inflow "
+                             f"(Drees, uniform, Pitt-Peters) for the derivatives through the "
+                             f"trim (this case: {models.describe()}); cobyla takes any models")
     began = time.perf_counter()
     designs = _Designs(case, problem, progress)
     lo, hi = problem.lower, problem.upper
