@@ -495,11 +495,14 @@ class BladeModel:
     def _field_map(self) -> NDArray:
         """The linear map from free DOF to the field quantities at every Gauss point,
         (n_dof, n_elements * n_gauss * 14): the gather of element DOF composed with the
-        shape functions, one matrix product per evaluation."""
-        eye = np.eye(self.n_dof)
-        qe = self.element_values(eye)  # (n_dof, ne, 23)
-        per_dof = np.matmul(self.shape, qe[:, :, None, :, None])[..., 0]
-        return np.ascontiguousarray(per_dof.reshape(self.n_dof, -1))
+        shape functions, one matrix product per evaluation. The gather picks each free
+        DOF of an element once, so the row of a DOF holds, in each of its elements, the
+        shape functions of its local DOF there (placed, not multiplied through)."""
+        ne, ng, nf, _ = self.shape.shape
+        elements, local = np.nonzero(self.element_dofs >= 0)
+        per_dof = np.zeros((self.n_dof, ne, ng, nf))
+        per_dof[self.element_dofs[elements, local], elements] = self.shape[elements, :, :, local]
+        return per_dof.reshape(self.n_dof, -1)
 
     @cached_property
     def _integration_map(self) -> NDArray:
@@ -753,7 +756,8 @@ def discretize(blade: Blade, n_gauss: int = 6) -> BladeModel:
     scales = Scales(R, float(blade.rotor_speed), m0)
     iu = np.triu_indices(6)
     assert list(zip(*iu, strict=True)) == list(STIFFNESS_ENTRIES)
-    stiffness = np.array([_nondim_stiffness(p.stiffness, scales)[iu] for p in props])
+    stiffness = np.ascontiguousarray(
+        _nondim_stiffness(np.array([p.stiffness for p in props]), scales)[:, iu[0], iu[1]])
     mass = np.array(
         [
             _mass_row(
