@@ -59,9 +59,9 @@ from rotorelastic.rotor import (
 from rotorelastic.rotor.jacobian import tangent_jacobian
 from rotorelastic.rotor.unsteady import (
     UnsteadyAero,
+    evaluate_state,
     periodic_states,
     stall_march,
-    unsteady_loads,
 )
 
 FloatArray = NDArray[np.float64]
@@ -123,10 +123,16 @@ def _trig(values: NDArray):
     return f
 
 
-def _states_for(rotor, aero, controls, flight, psi, sol):
-    r, rd = sol.evaluate(psi)
+def _states_for(rotor, aero, controls, flight, psi, sol, state=None):
+    """The periodic states of the motion ``sol`` on the azimuths ``psi`` (its expanded
+    ``state`` there, if known) and the evaluation; the residuals hold the aerodynamic
+    loads alone (-Phi^T Q), whose LB - QS difference is what is asked of them."""
+    if state is None:
+        r, rd = sol.evaluate(psi)
+        state = expand(rotor, controls, psi, r, rd)
     stall = None if aero.stall is None else stall_march(aero)
-    ev = unsteady_loads(rotor, aero, controls, flight, psi, r, rd, periodic_states, stall=stall)
+    ev = evaluate_state(rotor, aero, controls, flight, state, periodic_states,
+                        structure=False, stall=stall)
     return ev.states, ev
 
 
@@ -210,9 +216,9 @@ def correction_values(rotor: RotorModel, aero: UnsteadyAero, controls: Controls,
     """LB - QS modal force at the ``aero.grid`` azimuths (ravelled), then the six hub
     coefficient differences: the vector the unsteady trim iterates on."""
     psi = np.arange(aero.grid) * 2 * np.pi / aero.grid
-    _, ev = _states_for(rotor, aero, controls, flight, psi, response)
     r, rd = response.evaluate(psi)
-    state = expand(rotor, controls, psi, r, rd, axial_guess=ev.axial)
+    state = expand(rotor, controls, psi, r, rd)
+    _, ev = _states_for(rotor, aero, controls, flight, psi, response, state)
     lb = hub_loads(rotor, root_loads(rotor, controls, flight, state, sections=ev.sections))
     qs = hub_loads(rotor, root_loads(rotor, controls, flight, state))
     return np.concatenate([(ev.residual - ev.quasi_steady_residual).ravel(),
