@@ -131,3 +131,30 @@ def test_chosen_modes_alone(point):
     np.testing.assert_allclose(one.d_damping[:, lag], got.d_damping[:2, lag], rtol=1e-12)
     others = np.delete(one.d_damping, lag, axis=1)
     assert np.isnan(others).all()
+
+
+def test_pitt_peters_steady_inflow_trim():
+    """With the steady Pitt–Peters inflow the trim carries the hub moments of the inflow
+    as two more unknowns: the same identity holds through them."""
+    from rotorelastic.config.build import case_models
+
+    case = load_case_data({"preset": "model_rotor", "flight": {"inflow": "pitt-peters"}})
+    rotor = stability_rotor(case, ShearModel(case.shear))
+    params = [StiffnessEntry(3, 5), LockNumber()]
+    models = case_models(case)
+
+    @one_blas_thread
+    def run():
+        tr = trim(rotor, FlightCondition(0.25, 0.08), PropulsiveTrim(build_vehicle(case)),
+                  models)
+        pt = analyse(rotor, tr, models)
+        return pt, trimmed_sensitivity(rotor, pt, params), retrimmed_sensitivity(
+            rotor, pt, params)
+
+    pt, got, want = run()
+    assert len(pt.trim.variable_names) == 9
+    lag = pt.result.index("lag 1")
+    for k in range(len(params)):
+        scale = abs(got.scales[k])
+        within(abs(got.d_damping[k, lag] - want.d_damping[k, lag]) * scale,
+               RELATIVE * abs(want.d_damping[k, lag]) * scale + FLOOR, params[k].name)
