@@ -242,6 +242,14 @@ inverse-form matrix, whose norm is mu_1): a backward error of a few hundred mach
 epsilons, the size the dense reduction commits in forming C."""
 
 
+LANCZOS_RATE = 20.0
+"""The factor by which the Lanczos residuals are taken to fall per block once the space
+holds ``3 n_modes`` vectors, to size its growth (:func:`_eigen_lanczos`): measured 20 to
+400 on the fan-plot benchmarks' blades at 13 and 40 elements (8 modes); a slower fall
+(5, once, on a coupled blade's 12 modes) costs one more Rayleigh-Ritz check, not
+accuracy."""
+
+
 def _band_lower(a: NDArray, kd: int) -> NDArray:
     """Lower band storage (kd + 1, n * batch) of the symmetric parts (a + a^T) / 2 of a
     batch of matrices (batch, n, n), the blocks stacked along the diagonal (LAPACK
@@ -279,10 +287,9 @@ def _eigen_lanczos(
     mu = 1 / lambda. The inverse-form spectrum falls off as 1 / lambda, so a space of
     ``3 n_modes`` to ``4 n_modes`` vectors resolves the lowest modes to round-off; the
     residuals are first looked at with ``3 n_modes`` vectors, and while one is above
-    ``LANCZOS_TOLERANCE`` the space grows by one block for each decade it is above (the
-    residuals fall by a factor of 30 to 400 a block from there on the blades of the fan
-    plot benchmarks: one decade a block does not stop short), up to ``8 n_modes``
-    vectors (and n / 2: a smaller pencil is left to the dense solver).
+    ``LANCZOS_TOLERANCE`` the space grows by the blocks that take the worst one below it
+    at ``LANCZOS_RATE`` a block, up to ``8 n_modes`` vectors (and n / 2: a smaller
+    pencil is left to the dense solver).
     The pencils are solved together, the B Cholesky factors stacked as one band matrix.
     The symmetric parts of k and m are used; ``bandwidth`` bounds their band where it is
     known.
@@ -361,7 +368,8 @@ def _eigen_lanczos(
             if np.all(converged) or dim + p > last:
                 break
             worst = np.max(excess[~converged])
-            blocks = int(np.ceil(np.log10(worst))) if 10.0 < worst < np.inf else 1
+            blocks = (int(np.ceil(np.log(worst) / np.log(LANCZOS_RATE)))
+                      if LANCZOS_RATE < worst < np.inf else 1)
             check = dim + p * min(blocks, (last - dim) // p)
         zz = basis[:, :dim]
         for _ in range(2):
