@@ -111,6 +111,18 @@ def test_failure_keeps_history_and_iterate():
     assert len(info.value.history) == 1 and info.value.last.shape == (24, 2)
 
 
+def test_a_newton_cycle_fails_when_it_repeats():
+    """g(q) = q^3 - 2 q + 2 with no mass: from q = 0 every node takes scalar Newton's
+    steps, which go round the two-cycle 0 -> 1 -> 0 for ever; the solve fails when three
+    periods of residuals repeat, not after ``max_iterations``."""
+    cubic = lambda psi, q, qd: q**3 - 2.0 * q + 2.0  # noqa: E731
+    slope = lambda psi, q, qd: ((3.0 * q**2 - 2.0)[..., None], np.zeros((*q.shape, 1)))  # noqa: E731
+    with pytest.raises(SolutionError, match="cycles") as info:
+        periodic_response(np.zeros((1, 1)), cubic, TimeMesh(2, 3), jacobian=slope)
+    history = info.value.history
+    assert len(history) == 6 and history[0] == pytest.approx(history[2], rel=1e-12)
+
+
 def test_single_element_periodicity():
     """One element joins its last node to its first."""
     f = lambda psi, q, qd: 0.5 * qd + 2.0 * q - np.cos(psi)[:, None]  # noqa: E731

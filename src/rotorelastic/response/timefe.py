@@ -254,6 +254,29 @@ def newton_step(
     return x + lu_solve(factorization, -np.asarray(residual, float).ravel()).reshape(x.shape)
 
 
+CYCLE_PERIOD = 4
+"""The longest period of a repeating Newton residual that :func:`periodic_response` takes
+for a cycle (three periods alike to ``CYCLE_REPEAT``): Newton gone round a jump of the
+force (an analytic airfoil's lift at +-90 deg in reversed flow) repeats its residuals to
+1e-11 with periods 1-3, iteration after iteration; failing there, and not after
+``max_iterations``, is the same answer (full-scale rotor, mu = 0.4, C_T/sigma = 0.10:
+1.0-2.0 s per failed response of 30 iterations)."""
+
+CYCLE_REPEAT = 1e-8
+"""Relative agreement of the residuals of a cycle."""
+
+
+def _cycles(history: list[float]) -> bool:
+    """Whether the last three periods of the residual history repeat (period up to
+    ``CYCLE_PERIOD``)."""
+    h = history
+    for p in range(1, CYCLE_PERIOD + 1):
+        if len(h) >= 3 * p and all(abs(h[-1 - i] - h[-1 - i - p]) <= CYCLE_REPEAT * h[-1 - i]
+                                   for i in range(2 * p)):
+            return True
+    return False
+
+
 def periodic_response(
     mass: NDArray[np.float64],
     force: Force,
@@ -307,8 +330,9 @@ def periodic_response(
     Raises
     ------
     SolutionError
-        When Newton does not converge or meets a singular Jacobian; carries the residual
-        history and the last iterate.
+        When Newton does not converge, goes round a cycle (its residuals repeat:
+        ``CYCLE_PERIOD``) or meets a singular Jacobian; carries the residual history and
+        the last iterate.
     """
     mass = np.atleast_2d(np.asarray(mass, float))
     n = mass.shape[0]
@@ -336,6 +360,10 @@ def periodic_response(
         if scale is None:
             scale = max(norm, float(np.abs(load).max()), 1e-300)
         converged = norm <= max(tol * scale, atol)
+        if not converged and _cycles(history):
+            raise SolutionError(
+                f"time-FE Newton cycles (residuals repeat with a period of at most "
+                f"{CYCLE_PERIOD}; last {norm:.3g})", tuple(history), x)
         if converged and not (final_jacobian and factor_at != it):
             return PeriodicSolution(mesh, x, True, it - 1, tuple(history), factor)
         fresh = converged or factor is None or not reuse_jacobian or (
