@@ -372,6 +372,8 @@ class DesignPoint:
         Errors of the conditions that failed.
     gradient : ndarray or None
         d zeta_i / dx_j (n_conditions, n_variables), where it was formed.
+    constraint_gradient : ndarray or None
+        d g_k / dx_j of :func:`constraint_values`, with it.
     """
 
     x: NDArray[np.float64]
@@ -380,6 +382,7 @@ class DesignPoint:
     sections: NDArray[np.float64]
     failed: tuple[str, ...] = ()
     gradient: NDArray[np.float64] | None = None
+    constraint_gradient: NDArray[np.float64] | None = None
 
     @property
     def min_lag_damping(self) -> float:
@@ -502,6 +505,11 @@ class _Builds:
             self._blades[key] = (c, build_blade(c, self.shear))
         return self._blades[key]
 
+    def forget(self) -> None:
+        """Drop every design built (they are rebuilt where needed)."""
+        self._blades.clear()
+        self._rotors.clear()
+
     def rotor(self, x: NDArray, reference: RotorModel) -> RotorModel:
         """The design x's rotor at the reference's mass scale, its basis aligned to the
         reference's."""
@@ -589,11 +597,13 @@ class _Designs:
                 sens = trimmed_sensitivity(rotor, step.analysis, params,
                                            modes=[res.labels[lag]])
                 grad[i] = sens.d_damping[:, lag]
-            point = replace(point, gradient=grad)
+            point = replace(point, gradient=grad,
+                            constraint_gradient=self._constraint_gradient(x))
             self.cache[key] = (point, rotor, steps)
             self.counts.gradients += 1
-        assert point.gradient is not None
-        return point.gradient, self._constraint_gradient(x)
+            self.builds.forget()  # the perturbed designs served this gradient alone
+        assert point.gradient is not None and point.constraint_gradient is not None
+        return point.gradient, point.constraint_gradient
 
     def _constraint_gradient(self, x: NDArray) -> NDArray:
         base = constraint_values(self.problem, self.point(x))
