@@ -183,3 +183,22 @@ def test_slsqp_refuses_an_iterated_trim_before_any_work():
                                "flight": flight})
         with pytest.raises(InputError, match="method"):
             optimize_design(case, design_problem(_spec(), case))
+
+
+@pytest.mark.slow
+def test_design_cli_prints_the_optimum_and_draws_the_history(tmp_path, capsys):
+    case = tmp_path / "case.yaml"
+    case.write_text("preset: model_rotor\nsection: {layup: baseline}\n")
+    design = tmp_path / "design.yaml"
+    design.write_text(json.dumps({"variables": [ANGLE], "conditions": [{"mu": 0.0}],
+                                  "frequencies": {"torsion 1": [4.5, None]},
+                                  "max_iterations": 3}))
+    plot = tmp_path / "history.png"
+    assert main(["tailor", str(case), "--design", str(design), "--plot", str(plot),
+                 "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["method"] == "slsqp" and doc["variable_units"] == {"side": "deg"}
+    assert doc["gradients"] >= 1 and len(doc["iterations"]) >= 2
+    assert doc["optimum"]["min_lag_damping_per_rev"] >= doc["start"]["min_lag_damping_per_rev"]
+    assert doc["optimum"]["largest_violation"] == 0.0
+    assert plot.stat().st_size > 10_000
