@@ -680,11 +680,12 @@ def _follow_curves(mass: NDArray, shapes: NDArray) -> NDArray[np.int64]:
     curves[0] = np.arange(n_modes)
     weighted = mass @ shapes  # M phi at every speed
     norms = np.sum(shapes.conj() * weighted, axis=1).real
+    # MAC of every mode of a speed with every mode of the next, all speeds at once; the
+    # rows are then taken in the order of the curves
+    cross = np.abs(np.swapaxes(shapes[:-1].conj(), -1, -2) @ weighted[1:]) ** 2
+    macs = cross / (norms[:-1, :, None] * norms[1:, None, :])
     for k in range(1, n_speeds):
-        before = curves[k - 1]
-        cross = np.abs(shapes[k - 1][:, before].conj().T @ weighted[k]) ** 2
-        mac = cross / np.outer(norms[k - 1, before], norms[k])
-        rows, cols = linear_sum_assignment(-mac)
+        rows, cols = linear_sum_assignment(-macs[k - 1][curves[k - 1]])
         curves[k, rows] = cols
     return curves
 
