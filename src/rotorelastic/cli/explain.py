@@ -158,8 +158,9 @@ def explain(
         "(moment trim at the drag-balance shaft tilt; an isolated rotor)")] = (
         TrimChoice.PROPULSIVE),
     retrim: Annotated[bool, typer.Option(
-        "--retrim", help="Total derivatives with the trim re-solved (two trims per "
-        "parameter) instead of the frozen equilibrium")] = False,
+        "--retrim", help="Total derivatives through the trim (the implicit function "
+        "theorem on the converged trim; re-solved trims with the Peters-He inflow) "
+        "instead of the frozen equilibrium")] = False,
     json_out: Annotated[bool, typer.Option("--json", help="Print one JSON document")] = False,
     plot: Annotated[Path | None, typer.Option(help="Bars of the top sensitivities (PNG)")
                     ] = None,
@@ -169,7 +170,7 @@ def explain(
     from rotorelastic.config.build import case_models
     from rotorelastic.config.vehicle import case_target
     from rotorelastic.inflow import PerturbationInflow
-    from rotorelastic.models import FlightCondition, TrimKind
+    from rotorelastic.models import FlightCondition, SteadyInflow, TrimKind
     from rotorelastic.section import ShearModel
     from rotorelastic.stability import analyse
     from rotorelastic.stability.analysis import StabilityMethod
@@ -178,6 +179,7 @@ def explain(
         point_sensitivity,
         retrimmed_sensitivity,
         standard_parameters,
+        trimmed_sensitivity,
     )
     from rotorelastic.study.advance import stability_rotor
     from rotorelastic.trim import trim
@@ -211,8 +213,10 @@ def explain(
     if mode not in point.result.labels:
         raise InputError("--mode", mode, f"one of the modes present: "
                          f"{', '.join(point.result.labels)}")
-    if retrim:
+    if retrim and models.inflow is SteadyInflow.PETERS_HE:  # an iteration of trims
         sens = retrimmed_sensitivity(rotor, point, params)
+    elif retrim:
+        sens = trimmed_sensitivity(rotor, point, params)
     else:
         sens = point_sensitivity(rotor, point, params)
     m = sens.mode(mode)
