@@ -286,9 +286,10 @@ def _eigen_lanczos(
     elements); the Rayleigh-Ritz values of C on that space are the largest
     mu = 1 / lambda. The inverse-form spectrum falls off as 1 / lambda, so a space of
     ``3 n_modes`` to ``4 n_modes`` vectors resolves the lowest modes to round-off; the
-    residuals are first looked at one block past ``3 n_modes`` vectors (at ``3 n_modes``
+    residuals are first looked at two blocks past ``3 n_modes`` vectors (at ``3 n_modes``
     every pencil of the fan-plot family's blades was still 1.6 to 1000 times above
-    ``LANCZOS_TOLERANCE``), and while one is above it the space grows by the blocks that
+    ``LANCZOS_TOLERANCE``, and a Rayleigh-Ritz check costs about as much as two or three
+    blocks), and while one is above it the space grows by the blocks that
     take the worst one below it at ``LANCZOS_RATE`` a block, up to ``8 n_modes`` vectors
     (and n / 2; a pencil with fewer than ``6 n_modes`` DOF is left to the dense solver).
     The pencils are solved together, the B Cholesky factors stacked as one band matrix.
@@ -349,7 +350,7 @@ def _eigen_lanczos(
     basis = np.zeros((len(solved), last, n))  # orthonormal rows
     images = np.zeros((len(solved), last, n))  # C applied to them
     z = np.broadcast_to(start, (len(solved), n, p))
-    dim, check = 0, min(first + p, last)
+    dim, check = 0, min(first + 2 * p, last)
     while True:
         basis[:, dim : dim + p] = np.swapaxes(z, -1, -2)
         w = inverse_form(z)
