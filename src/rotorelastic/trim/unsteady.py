@@ -141,7 +141,8 @@ def unsteady_trim(
 def _chord_iteration(rotor: RotorModel, aero: UnsteadyAero, advance_ratio: float,
                      target: Target, settings: TrimSettings, inflow: SteadyModel | None,
                      start: TrimSolution, tol: float, max_iterations: int):
-    """Blade response, trim variables and correction moved together from a corrected trim.
+    """Blade response, trim variables and correction moved together from a trim (the
+    quasi-steady one, or the corrected one where that kept no Jacobian).
 
     Each step takes the correction of the current response r at the trim variables x,
     one time-FE step of the corrected blade equations from r on the factorized
@@ -159,7 +160,7 @@ def _chord_iteration(rotor: RotorModel, aero: UnsteadyAero, advance_ratio: float
     """
     restart = start.restart
     if restart is None or restart.jacobian is None or restart.sensitivity is None:
-        raise SolutionError("unsteady trim: the corrected trim kept no Jacobian to step with")
+        raise SolutionError("unsteady trim: the starting trim kept no Jacobian to step with")
     problem = _Problem(rotor, advance_ratio, target, settings,
                        Drees() if inflow is None else inflow)
     problem.factor, problem.sensitivity = restart.factor, restart.sensitivity
