@@ -1120,6 +1120,16 @@ def _single_blade(point: TrimmedStability) -> None:
                          "blade's system derivative)")
 
 
+def _trim_of(point: TrimmedStability):
+    """The trim of a single-blade quasi-steady point (refused otherwise)."""
+    nominal = point.trim
+    if nominal is None or nominal.condition is None:
+        raise InputError("point", "an analysis about a fixed-control equilibrium",
+                         "a point about a trim (trim.trim)")
+    _single_blade(point)
+    return nominal
+
+
 def retrimmed_sensitivity(
     rotor: RotorModel,
     point: TrimmedStability,
@@ -1144,11 +1154,7 @@ def retrimmed_sensitivity(
     from rotorelastic.stability.point import analyse
     from rotorelastic.trim import trim
 
-    nominal = point.trim
-    if nominal is None or nominal.condition is None:
-        raise InputError("point", "an analysis about a fixed-control equilibrium",
-                         "a point about a trim (trim.trim)")
-    _single_blade(point)
+    nominal = _trim_of(point)
     params = tuple(parameters)
     res = point.result
     d_eta = np.zeros((len(params), len(res.labels)), complex)
@@ -1215,11 +1221,7 @@ def trimmed_sensitivity(
     from rotorelastic.trim import TrimSettings as Settings
     from rotorelastic.trim.derivative import trim_tangents
 
-    nominal = point.trim
-    if nominal is None or nominal.condition is None:
-        raise InputError("point", "an analysis about a fixed-control equilibrium",
-                         "a point about a trim (trim.trim)")
-    _single_blade(point)
+    nominal = _trim_of(point)
     params = tuple(parameters)
     if not params:
         raise InputError("parameters", "()", "at least one parameter")
