@@ -68,7 +68,7 @@ TARGETS = (
            "bench_sensitivity.py::test_total_sensitivities_through_the_trim", 1.5, "x",
            "extra:ratio"),
     Target("gradient-based tailoring (SLSQP) over the derivative-free search (COBYLA), "
-           "same optimum", "bench_tailoring.py::test_tailoring_two_angles", 0.2, "x",
+           "same optimum", "bench_tailoring.py::test_tailoring", 0.2, "x",
            "extra:ratio", family=True),
     Target("finite-element section of 5,000 elements (6x6, centres, mass)",
            "bench_section_fe.py::test_fe_section_5000_elements", 1.0),
