@@ -133,3 +133,41 @@ def test_precone_flap_steady_state_balances_centrifugal_moment():
     steady = steady_state(blade)
     assert steady.tip()["w"] < 0
     assert np.max(np.abs(assemble(steady.model, steady.q).residual)) < 1e-10
+
+
+@pytest.mark.parametrize("moving", [False, True])
+def test_batch_assembled_in_chunks_equals_batch_at_once(monkeypatch, moving):
+    """The tangent assembly of a large batch forms its point Jacobians a chunk of states at
+    a time (``ASSEMBLY_CHUNK_POINTS``); every residual, matrix and energy is the one of
+    the batch formed at once, bit for bit (a blade with a tip mass, projected and not)."""
+    from rotorelastic.beam import kernels
+    from rotorelastic.beam import model as beam_model
+    from rotorelastic.beam.spanwise import ConcentratedMass
+
+    if kernels.compiled() is None:
+        pytest.skip("the batch is formed at once without the compiled kernels")
+    blade = Blade(radius=1.0, rotor_speed=1.0, sections=_section(), n_elements=6,
+                  point_masses=(ConcentratedMass(1.0, 0.05, y=0.01),))
+    model = discretize(blade)
+    rng = np.random.default_rng(3)
+    q = 1e-3 * rng.standard_normal((5, 7, model.n_dof))
+    rates = {"qd": 1e-3 * rng.standard_normal(q.shape),
+             "qdd": 1e-3 * rng.standard_normal(q.shape)} if moving else {}
+    pitch = 0.1 * rng.standard_normal(7)
+    basis = rng.standard_normal((model.n_dof, 9))
+
+    def both(**options):
+        monkeypatch.setattr(beam_model, "ASSEMBLY_CHUNK_POINTS", 10**9)
+        whole = assemble(model, q, **rates, rotor_speed=1.2, pitch=pitch, **options)
+        monkeypatch.setattr(beam_model, "ASSEMBLY_CHUNK_POINTS", 2 * model.weights.size)
+        return whole, assemble(model, q, **rates, rotor_speed=1.2, pitch=pitch, **options)
+
+    for options in ({}, {"projection": basis}, {"rates": False}):
+        whole, chunked = both(**options)
+        for name in ("residual", "stiffness", "damping", "mass", "strain_energy",
+                     "kinetic_energy"):
+            a, b = getattr(whole, name), getattr(chunked, name)
+            assert (a is None) == (b is None)
+            if a is not None:
+                assert a.shape == b.shape
+                np.testing.assert_array_equal(a, b)

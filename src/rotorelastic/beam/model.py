@@ -1077,22 +1077,70 @@ def assemble(
     npt = model.n_points
     nf = len(FIELDS)
     f, stiffness, mass, geometry = p.f, p.stiffness, p.mass, p.geometry
-
-    if not tangents:
-        e = kernels.residual_density(f, p.fd, p.fdd, stiffness, mass, geometry)
-        j_f = j_fd = j_fdd = None
-        strain = kinetic = np.zeros(e.shape[:-1])
-        rates = False
-    elif at_rest:
-        e, j_f, j_fd, j_fdd, strain, kinetic = kernels.density_at_rest(
-            f, stiffness, mass, geometry
-        )
-    else:
-        e, j_f, j_fd, j_fdd, strain, kinetic = kernels.density(
-            f, p.fd, p.fdd, stiffness, mass, geometry
-        )
     shp = (*batch, ne, ng)
     n_g = ne * ng
+
+    def matrix(j: NDArray) -> NDArray:
+        states = j.reshape((-1, *j.shape[-3:]))
+        if len(states) > 1 and np.array_equal(states[0], states[-1]) and np.all(
+            states == states[0]
+        ):
+            # the same point Jacobians at every state of the batch (the mass of a blade
+            # that neither bends nor twists, at any rotor speed): integrated once
+            one = matrix(states[0])
+            return np.broadcast_to(one, (*j.shape[:-3], *one.shape)).copy()
+        me = model.integrate_matrix(j[..., :n_g, :, :].reshape((*j.shape[:-3], ne, ng, nf, nf)))
+        if npt:
+            me = me.copy()
+            sp_ = model.point_shape[..., model._matrix_dofs]
+            pm = np.swapaxes(sp_, -1, -2) @ j[..., n_g:, :, :] @ sp_
+            for k, el in enumerate(model.point_element):
+                me[..., el, :, :] += pm[..., k, :, :]
+        if projection is not None:
+            return model.project_matrix(me, projection)
+        return model.scatter_matrix(me)
+
+    def densities(f_: NDArray, fd_: NDArray, fdd_: NDArray, geometry_: NDArray):
+        if at_rest:
+            return kernels.density_at_rest(f_, stiffness, mass, geometry_)
+        return kernels.density(f_, fd_, fdd_, stiffness, mass, geometry_)
+
+    wanted = (True, rates and damping, rates and mass_matrix)
+    chunk = _chunk_states(batch, p, at_rest) if tangents else None
+    if not tangents:
+        e = kernels.residual_density(f, p.fd, p.fdd, stiffness, mass, geometry)
+        strain = kinetic = np.zeros(e.shape[:-1])
+        rates = False
+        mats: list[NDArray | None] = [None, None, None]
+    elif chunk is None:
+        e, j_f, j_fd, j_fdd, strain, kinetic = densities(f, p.fd, p.fdd, geometry)
+        mats = [matrix(j) if want else None
+                for j, want in zip((j_f, j_fd, j_fdd), wanted, strict=True)]
+    else:
+        # the point Jacobians a chunk of states at a time, each chunk's matrices written
+        # into the batch's (ASSEMBLY_CHUNK_POINTS); the fields, the residual and the
+        # energies of the whole batch as without chunks
+        count, n_pts = kernels.count(batch), f.shape[-2]
+
+        def rows(x: NDArray, s: slice) -> NDArray:
+            return x if x.ndim == 2 else x.reshape(count, n_pts, x.shape[-1])[s]
+
+        e = np.empty((count, n_pts, nf))
+        strain, kinetic = np.empty((count, n_pts)), np.empty((count, n_pts))
+        mats = [None, None, None]
+        for part_states in np.array_split(np.arange(count), -(-count // chunk)):
+            s = slice(int(part_states[0]), int(part_states[-1]) + 1)
+            e[s], *jacobians, strain[s], kinetic[s] = densities(
+                rows(f, s), rows(p.fd, s), rows(p.fdd, s), rows(geometry, s))
+            for i, (j, want) in enumerate(zip(jacobians, wanted, strict=True)):
+                if want:
+                    part = matrix(j)
+                    if mats[i] is None:
+                        mats[i] = np.empty((count, *part.shape[1:]))
+                    mats[i][s] = part  # type: ignore[index]
+        e = e.reshape((*batch, n_pts, nf))
+        strain, kinetic = strain.reshape((*batch, n_pts)), kinetic.reshape((*batch, n_pts))
+        mats = [None if m is None else m.reshape((*batch, *m.shape[1:])) for m in mats]
     root_reaction = None
     if not npt:
         # integrated and summed into the free DOF in one product; the root element's
@@ -1116,31 +1164,6 @@ def assemble(
             root_reaction = element_residual[..., 0, : len(NODE_DOFS)]
         residual = model.scatter_vector(element_residual)
 
-    def matrix(j: NDArray) -> NDArray:
-        states = j.reshape((-1, *j.shape[-3:]))
-        if len(states) > 1 and np.array_equal(states[0], states[-1]) and np.all(
-            states == states[0]
-        ):
-            # the same point Jacobians at every state of the batch (the mass of a blade
-            # that neither bends nor twists, at any rotor speed): integrated once
-            one = matrix(states[0])
-            return np.broadcast_to(one, (*j.shape[:-3], *one.shape)).copy()
-        me = model.integrate_matrix(j[..., :n_g, :, :].reshape((*j.shape[:-3], ne, ng, nf, nf)))
-        if npt:
-            me = me.copy()
-            sp_ = model.point_shape[..., model._matrix_dofs]
-            pm = np.swapaxes(sp_, -1, -2) @ j[..., n_g:, :, :] @ sp_
-            for k, el in enumerate(model.point_element):
-                me[..., el, :, :] += pm[..., k, :, :]
-        if projection is not None:
-            return model.project_matrix(me, projection)
-        return model.scatter_matrix(me)
-
-    mats = [
-        matrix(j) if wanted and j is not None else None
-        for j, wanted in ((j_f, tangents), (j_fd, rates and damping),
-                          (j_fdd, rates and mass_matrix))
-    ]
     k_s = model.root_springs
     b = projection
     if k_s is not None:
@@ -1170,6 +1193,34 @@ def assemble(
         kinetic_energy=np.sum(kinetic * w, axis=-1),
         root_reaction=root_reaction,
     )
+
+
+ASSEMBLY_CHUNK_POINTS = 512
+"""Points (Gauss points and concentrated masses, over the states) whose point Jacobians
+:func:`assemble` forms at a time where the batch is larger (whole states, at least two):
+three 14 x 14 matrices a point, 2.4 MB a chunk, where the 33 speeds of a 13-element
+blade's fan plot formed 12 MB of them and 4 MB of their products with the shape functions
+at once, fresh pages at every call (the kernel took 10 ms into fresh output, 2.4 ms into
+the same output reused)."""
+
+
+def _chunk_states(batch: tuple[int, ...], p: _PointInputs, at_rest: bool) -> int | None:
+    """States per chunk of the tangent assembly of a batch (see ``ASSEMBLY_CHUNK_POINTS``);
+    None where the batch is formed at once: it is no larger than two chunks, its fields and
+    geometry are not laid out per state, its section constants are not those of the points
+    alone (given point inputs may carry a batch of them), or the compiled kernel does not
+    serve it (the NumPy kernels take the batch as one array expression)."""
+    count = kernels.count(batch)
+    if (not count or p.f.shape[:-2] != batch or p.geometry.shape[:-2] != batch
+            or p.stiffness.ndim != 2 or p.mass.ndim != 2
+            or any(x.ndim != 2 and x.shape[:-2] != batch for x in (p.fd, p.fdd))):
+        return None
+    per_state = p.f.shape[-2]
+    states = max(2, ASSEMBLY_CHUNK_POINTS // per_state)
+    name = "density_at_rest_points" if at_rest else "density_points"
+    if count <= 2 * states or kernels.compiled(name, count * per_state) is None:
+        return None
+    return states
 
 
 def _axial_rows(model: BladeModel, p: _PointInputs, q: NDArray, qd: NDArray | None) -> NDArray:
