@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import enum
-import math
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -179,14 +178,10 @@ def _solved(cfg, problem, method: str, plot: Path | None, json_out: bool,
                               progress=lambda n: bar.update(task, completed=n))
     ref = None
     if reference is not None:
-        from rotorelastic.config import preset_layups
-        from rotorelastic.config.schema import WallsSpec
-        from rotorelastic.study.tailor import evaluate
+        from rotorelastic.study.tailor import reference_design
 
-        w = preset_layups()[reference]
-        ref = evaluate(cfg, math.nan, math.nan, [c.advance_ratio for c in problem.conditions],
-                       pattern, problem.conditions[0].ct_sigma,
-                       walls=WallsSpec(top=w.top, bottom=w.bottom, left=w.left, right=w.right))
+        ref = reference_design(cfg, reference, [c.advance_ratio for c in problem.conditions],
+                               pattern, problem.conditions[0].ct_sigma)
     units = {"deg": ("deg", 1.0), "m": ("mm", 1e3)}
     iterations = [_point(problem, p) for p in res.iterates]
     doc: dict[str, Any] = {

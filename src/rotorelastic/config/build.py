@@ -104,6 +104,27 @@ def resolve_walls(spec: BoxSectionSpec | FESectionSpec, where: str = "section"
     return {name: getattr(walls, name) for name in WALL_NAMES}
 
 
+def wall_ply_thicknesses(case: Case, spec: BoxSectionSpec | FESectionSpec,
+                         where: str = "section") -> dict[str, float]:
+    """The ply thickness of each wall of a box spec (m): its ``wall_ply_thickness``, else
+    the section's ``ply_thickness``, else the material's."""
+    assert spec.material is not None
+    _, mspec = resolve_material(case, spec.material, f"{where}.material")
+    thickness = spec.ply_thickness if spec.ply_thickness is not None else mspec.ply_thickness
+    if thickness is None:
+        raise InputError(f"{where}.ply_thickness", "(missing)", "the material gives none; state it")
+    if not thickness > 0:
+        raise InputError(f"{where}.ply_thickness", thickness, "must be a positive length")
+    own = spec.wall_ply_thickness
+    per_wall = {name: thickness if own is None or getattr(own, name) is None
+                else float(getattr(own, name)) for name in WALL_NAMES}
+    for name, t in per_wall.items():
+        if not (math.isfinite(t) and t > 0):
+            raise InputError(f"{where}.wall_ply_thickness.{name}", t,
+                             "must be a positive length")
+    return per_wall
+
+
 def build_box(
     case: Case,
     spec: BoxSectionSpec | FESectionSpec,
@@ -114,20 +135,9 @@ def build_box(
     if isinstance(spec, FESectionSpec):
         _check_fe_box(spec, where)
     assert spec.material is not None and spec.width is not None and spec.height is not None
-    material, mspec = resolve_material(case, spec.material, f"{where}.material")
-    thickness = spec.ply_thickness if spec.ply_thickness is not None else mspec.ply_thickness
-    if thickness is None:
-        raise InputError(f"{where}.ply_thickness", "(missing)", "the material gives none; state it")
-    if not thickness > 0:
-        raise InputError(f"{where}.ply_thickness", thickness, "must be a positive length")
+    material, _ = resolve_material(case, spec.material, f"{where}.material")
     layups = walls if walls is not None else resolve_walls(spec, where)
-    own = spec.wall_ply_thickness
-    per_wall = {name: thickness if own is None or getattr(own, name) is None
-                else float(getattr(own, name)) for name in layups}
-    for name, t in per_wall.items():
-        if not (math.isfinite(t) and t > 0):
-            raise InputError(f"{where}.wall_ply_thickness.{name}", t,
-                             "must be a positive length")
+    per_wall = wall_ply_thicknesses(case, spec, where)
     laminates = {
         name: Laminate.from_angles(parse_layup(text, f"{where}.walls.{name}"), material,
                                    per_wall[name])

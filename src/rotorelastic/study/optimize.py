@@ -60,9 +60,9 @@ from scipy.optimize import minimize
 from rotorelastic.config import build_blade
 from rotorelastic.config.build import (
     case_models,
-    resolve_material,
     resolve_walls,
     section_from_spec,
+    wall_ply_thicknesses,
 )
 from rotorelastic.config.schema import (
     BoxSectionSpec,
@@ -78,6 +78,7 @@ from rotorelastic.models import FlightCondition, PerturbationInflow, SteadyInflo
 from rotorelastic.modes import rotating_modes
 from rotorelastic.rotor import RotorModel
 from rotorelastic.section import ShearModel
+from rotorelastic.section.box import WALL_NAMES
 from rotorelastic.section.laminate import parse_layup
 from rotorelastic.stability.analysis import lag_mode_index
 from rotorelastic.study.advance import stability_rotor, walk
@@ -87,8 +88,6 @@ FAILED_DAMPING = -1.0
 
 RELATIVE_STEP = 1e-3
 """Differences of a variable, a fraction of its larger bound's size."""
-
-WALLS = ("top", "bottom", "left", "right")
 
 SECTION_QUANTITIES = {"axial": (0, 0), "torsion": (3, 3), "flap": (4, 4), "lag": (5, 5)}
 """Section bounds read off the 6x6 stiffness (``frames.GENERALIZED_STRAINS`` order)."""
@@ -283,14 +282,8 @@ def _fmt(angles: Sequence[float]) -> str:
 def _designed_section(case, spec, station: int | None, problem: DesignProblem,
                       x: NDArray, where: str):
     walls = resolve_walls(spec, where)
-    angles = {w: list(parse_layup(walls[w], f"{where}.walls.{w}")) for w in WALLS}
-    own = spec.wall_ply_thickness
-    default = spec.ply_thickness if spec.ply_thickness is not None else resolve_material(
-        case, spec.material, f"{where}.material")[1].ply_thickness
-    if default is None:
-        raise InputError(f"{where}.ply_thickness", "(missing)", "the material gives none; state it")
-    thickness = {w: (getattr(own, w) if own is not None and getattr(own, w) is not None
-                     else default) for w in WALLS}
+    angles = {w: list(parse_layup(walls[w], f"{where}.walls.{w}")) for w in WALL_NAMES}
+    thickness = wall_ply_thicknesses(case, spec, where)
     for k, v in enumerate(problem.variables):
         if v.stations is not None and station not in v.stations:
             continue
@@ -306,7 +299,7 @@ def _designed_section(case, spec, station: int | None, problem: DesignProblem,
                                      f"{len(angles[wall])}")
                 angles[wall][p - 1] = sign * float(x[k])
     update: dict[str, Any] = {"layup": None,
-                              "walls": WallsSpec(**{w: _fmt(angles[w]) for w in WALLS})}
+                              "walls": WallsSpec(**{w: _fmt(angles[w]) for w in WALL_NAMES})}
     if any(v.kind is VariableKind.THICKNESS for v in problem.variables):
         # the thicknesses are SI floats already (validated as lengths where they were read)
         update["wall_ply_thickness"] = WallThicknessSpec.model_construct(

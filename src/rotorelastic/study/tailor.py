@@ -168,6 +168,15 @@ def evaluate(case, side_deg: float, top_bottom_deg: float, advance_ratios: Seque
                   float(freq["torsion"]), float(freq["lag"]))
 
 
+def reference_design(case, layup: str, advance_ratios: Sequence[float],
+                     pattern: WallPattern = WallPattern.SYMMETRIC,
+                     ct_sigma: float | None = None) -> Design:
+    """A preset layup evaluated as a design (:func:`evaluate`; its angles nan)."""
+    w = preset_layups()[layup]
+    return evaluate(case, math.nan, math.nan, advance_ratios, pattern, ct_sigma,
+                    walls=WallsSpec(top=w.top, bottom=w.bottom, left=w.left, right=w.right))
+
+
 def tailor(
     case,
     advance_ratios: Sequence[float] = (0.1, 0.25, 0.4),
@@ -241,9 +250,7 @@ def tailor(
     best = max(feasible, key=lambda d: d.min_lag_damping)
     ref = None
     if reference is not None:
-        w = preset_layups()[reference]
-        ref = evaluate(case, math.nan, math.nan, mus, pattern, ct_sigma,
-                       walls=WallsSpec(top=w.top, bottom=w.bottom, left=w.left, right=w.right))
+        ref = reference_design(case, reference, mus, pattern, ct_sigma)
         if progress is not None:
             total = max_evaluations + 1
             progress(total, total)
@@ -256,6 +263,7 @@ __all__ = [
     "TailorResult",
     "WallPattern",
     "evaluate",
+    "reference_design",
     "tailor",
     "wall_layups",
     "with_walls",
